@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(ryushi VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Portable release flags: -O3, no -march=native (binaries run on any x86-64).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(RYUSHI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RYUSHI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RYUSHI_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(RYUSHI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: every .cpp under src/ryushi (one folder per concern).
+file(GLOB_RECURSE RYUSHI_SOURCES CONFIGURE_DEPENDS src/ryushi/*.cpp)
+add_library(ryushi_lib ${RYUSHI_SOURCES})
+set_target_properties(ryushi_lib PROPERTIES OUTPUT_NAME ryushi)
+target_include_directories(ryushi_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(ryushi_lib PUBLIC RYUSHI_VERSION="${PROJECT_VERSION}"
+                                             EIGEN_MPL2_ONLY)
+target_link_libraries(ryushi_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
+                                        OpenMP::OpenMP_CXX)
+
+add_executable(ryushi apps/ryushi/main.cpp)
+target_link_libraries(ryushi PRIVATE ryushi_lib CLI11::CLI11)
+
+if(RYUSHI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(validation)
+endif()
+if(RYUSHI_BUILD_BENCH AND NOT RYUSHI_SANITIZE)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,40 @@
+#pragma once
+// Errors of ryushi. Library code throws one of these, never calls exit().
+// Each carries a message a user can act on: the file and key, the particle, or the solver figures.
+#include <stdexcept>
+#include <string>
+
+namespace ryushi {
+
+/// Base of every ryushi error.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Bad input: malformed case file, unknown key, wrong type, unit or range.
+/// The message starts with "FILE:LINE: key 'a.b.c': ".
+class InputError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A particle left the domain, or the particle set is otherwise unusable; names the particle.
+class DomainError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A linear or nonlinear solver failed; names the system, iterations and residual.
+class SolverError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A NaN or infinity appeared in a field; names the field and particle.
+class NumericalError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace ryushi

@@ -1,0 +1,54 @@
+#pragma once
+// Field tags. A tag names one per-particle quantity: its value type in `dim` dimensions and
+// the label used for I/O (VTU array names, probe fields). Code refers to fields only by tag.
+//
+// A new field is a new tag here (or beside the physics that owns it):
+//   struct Temperature : ScalarField<Real> { static constexpr std::string_view label = "temperature"; };
+#include <cstdint>
+#include <string_view>
+
+#include "ryushi/core/kind.hpp"
+#include "ryushi/core/types.hpp"
+
+namespace ryushi::field {
+
+/// Base of tags whose value is the same type in every dimension.
+template <class T>
+struct ScalarField {
+  template <int dim>
+  using type = T;
+};
+
+/// Base of tags whose value is a `dim`-vector.
+struct VectorField {
+  template <int dim>
+  using type = Vec<dim>;
+};
+
+/// Base of tags whose value is a rotation: a scalar in 2D, a vector in 3D (R = curl u).
+struct RotationField {
+  template <int dim>
+  using type = std::conditional_t<dim == 2, Real, Vec<3>>;
+};
+
+// --- fields every store has -------------------------------------------------------------
+struct Position : VectorField { static constexpr std::string_view label = "position"; };
+struct ParticleKind : ScalarField<Kind> { static constexpr std::string_view label = "kind"; };
+struct Body : ScalarField<std::int32_t> { static constexpr std::string_view label = "body"; };
+/// Global particle id, stable under reordering (and across processes, later).
+struct Id : ScalarField<std::int64_t> { static constexpr std::string_view label = "id"; };
+
+// --- common optional fields ---------------------------------------------------------------
+/// Initial particle spacing l0 of this particle (non-uniform arrangements).
+struct Spacing : ScalarField<Real> { static constexpr std::string_view label = "spacing"; };
+struct Velocity : VectorField { static constexpr std::string_view label = "velocity"; };
+struct Pressure : ScalarField<Real> { static constexpr std::string_view label = "pressure"; };
+/// Particle number density n_i, equation (8).
+struct NumberDensity : ScalarField<Real> { static constexpr std::string_view label = "number_density"; };
+/// 1 for particles detected on the free surface, 0 otherwise.
+struct FreeSurface : ScalarField<std::uint8_t> { static constexpr std::string_view label = "free_surface"; };
+struct Displacement : VectorField { static constexpr std::string_view label = "displacement"; };
+struct Rotation : RotationField { static constexpr std::string_view label = "rotation"; };
+struct Divergence : ScalarField<Real> { static constexpr std::string_view label = "divergence"; };
+
+}  // namespace ryushi::field

@@ -1,0 +1,151 @@
+#pragma once
+// Plain spec structs: what a case file says, validated, in SI units, before any object is built.
+// io/case_reader turns a TOML file into a CaseSpec; case/ builds particles, stages and writers
+// from it. Every key, its unit and its default are documented in docs/case-format.md.
+//
+// Points and vectors are std::vector<Real> of length `dimension` (checked by the reader).
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "ryushi/core/kind.hpp"
+#include "ryushi/core/types.hpp"
+
+namespace ryushi::io {
+
+using Point = std::vector<Real>;
+
+/// Where a spec came from, for error messages: file, line and dotted key.
+struct SourceRef {
+  std::string file;
+  int line = 0;
+  std::string key;
+  /// "FILE:LINE: key 'KEY'" (or "--set: key 'KEY'" for a command-line override).
+  std::string where() const;
+};
+
+// --- shapes: used for body geometry and for regions ------------------------------------------
+struct BoxShape { Point min, max; };                      ///< "rectangle" (2D) / "box" (3D)
+struct PolygonShape { std::vector<Point> vertices; };     ///< "polygon" (2D): simple polygon
+struct BallShape { Point center; Real radius = 0; };      ///< "circle" (2D) / "sphere" (3D)
+struct AnnulusShape { Point center; Real inner_radius = 0, outer_radius = 0; };  ///< "annulus" (2D)
+/// "cylinder" (3D): base centre, axis direction, height; inner_radius > 0 makes a tube.
+struct CylinderShape { Point center; Point axis; Real radius = 0, height = 0, inner_radius = 0; };
+/// "half_space": the points x with (x - point) . normal >= 0.
+struct HalfSpaceShape { Point point, normal; };
+/// "line": a straight row of particles from start to end (thin-walled structures).
+struct LineShape { Point start, end; };
+
+using ShapeSpec = std::variant<BoxShape, PolygonShape, BallShape, AnnulusShape, CylinderShape,
+                               HalfSpaceShape, LineShape>;
+
+/// A region selects particles for boundary conditions and probes: inside a shape (if any),
+/// belonging to one of `bodies` (if given) and of one of `kinds` (if given).
+struct RegionSpec {
+  std::optional<ShapeSpec> shape;
+  std::vector<std::string> bodies;
+  std::vector<Kind> kinds;
+  SourceRef source;
+};
+
+// --- materials ---------------------------------------------------------------------------------
+struct MaterialSpec {
+  std::string name;
+  std::string model;            ///< "fluid" or "elastic" (later issues add plastic models)
+  Real density = 1000.0;        ///< kg/m^3
+  Real kinematic_viscosity = 0; ///< m^2/s (fluid)
+  Real young = 0;               ///< Pa (elastic)
+  Real poisson = 0;             ///< - (elastic), in [0, 0.5)
+  std::string plane = "stress"; ///< 2D elastic: "stress" or "strain"
+  SourceRef source;
+};
+
+// --- bodies ------------------------------------------------------------------------------------
+/// How a body's particles are laid out from its shape.
+enum class Placement {
+  inside,   ///< lattice points inside the shape (fluid, solid, or a wall block)
+  outside,  ///< wall layers, then dummy layers, outside the shape's boundary (a tank)
+};
+
+struct BodySpec {
+  std::string name;
+  Kind kind = Kind::fluid;
+  std::string material;          ///< name in materials; empty for wall bodies
+  std::optional<ShapeSpec> shape; ///< absent when particles come from `csv_file`
+  std::string csv_file;          ///< particles from CSV (x, y[, z], kind, body[, spacing])
+  Real spacing = 0;              ///< m; 0 = simulation.particle_spacing
+  Point lattice_offset;          ///< in units of spacing; default 0.5 in every direction
+  Placement placement = Placement::inside;
+  int wall_layers = 0;           ///< wall particles next to the boundary
+  int dummy_layers = 0;          ///< dummy particles behind the wall layers
+  std::vector<std::string> open_sides;  ///< box/rectangle shells: "xmin", "xmax", "ymin", ... left open
+  Point initial_velocity;        ///< m/s; empty = zero
+  SourceRef source;
+};
+
+// --- boundary conditions, probes, output ----------------------------------------------------------
+/// A boundary condition: a named action of a registered `type` applied on a region. The
+/// type-specific keys are validated by the builder that registers the type (case/).
+struct BoundarySpec {
+  std::string name;
+  std::string type;
+  RegionSpec region;
+  std::map<std::string, std::vector<Real>> values;  ///< type-specific numeric keys, SI
+  std::map<std::string, std::string> options;       ///< type-specific string keys
+  SourceRef source;
+};
+
+/// A probe writes one CSV time series.
+struct ProbeSpec {
+  std::string name;
+  std::string type;          ///< "field" (statistic of a field over a region); later issues add more
+  std::string field;         ///< field label, e.g. "number_density"
+  std::string statistic = "mean";  ///< "mean", "min", "max", "sum", "count"
+  RegionSpec region;
+  SourceRef source;
+};
+
+struct OutputSpec {
+  Real interval = 0;                 ///< s between VTU snapshots; 0 = first and last step only
+  std::vector<std::string> fields;   ///< labels to write; empty = every field
+  std::string picture_field = "kind";///< field the PNG picture is coloured by
+  bool picture = true;               ///< render a PNG of the last snapshot
+};
+
+struct MpsSpec {
+  Real re_number_density = 2.1;  ///< in units of particle spacing
+  Real re_gradient = 2.1;
+  Real re_laplacian = 4.0;
+  Real surface_threshold = 0.97; ///< beta: free surface where n_i < beta n0
+};
+
+struct SimulationSpec {
+  std::string name;
+  int dimension = 2;
+  std::string solver = "none";   ///< "none": generate and write particles only
+  Real particle_spacing = 0;     ///< l0, m (required)
+  Real end_time = 0;             ///< s
+  Real time_step = 0;            ///< s; 0 = chosen by the solver
+  Point domain_min, domain_max;  ///< m; particles leaving this box are an error
+  Point gravity;                 ///< m/s^2; default zero
+};
+
+struct CaseSpec {
+  std::string file;              ///< path of the case file
+  SimulationSpec simulation;
+  MpsSpec mps;
+  OutputSpec output;
+  std::vector<MaterialSpec> materials;
+  std::vector<BodySpec> bodies;
+  std::vector<BoundarySpec> boundaries;
+  std::vector<ProbeSpec> probes;
+
+  const MaterialSpec* find_material(const std::string& name) const;
+  const BodySpec* find_body(const std::string& name) const;
+  /// Index of a body in `bodies` (the body id of its particles), -1 if absent.
+  int body_id(const std::string& name) const;
+};
+
+}  // namespace ryushi::io

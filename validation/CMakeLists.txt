@@ -1,0 +1,1 @@
+# Validation cases are added here by later commits.
