@@ -39,6 +39,7 @@ target_link_libraries(ryushi_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
 
 add_executable(ryushi apps/ryushi/main.cpp)
 target_link_libraries(ryushi PRIVATE ryushi_lib CLI11::CLI11)
+target_compile_definitions(ryushi PRIVATE RYUSHI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(RYUSHI_BUILD_TESTS)
   enable_testing()

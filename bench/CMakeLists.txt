@@ -1,1 +1,7 @@
-# Benchmarks are added here.
+# Google Benchmark programs (bench/run.sh builds Release and runs them with 2 threads).
+find_package(benchmark REQUIRED)
+foreach(name bench_neighbors bench_operators bench_stream)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ryushi_lib benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()

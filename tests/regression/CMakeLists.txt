@@ -6,6 +6,26 @@ foreach(dir ${case_dirs})
     add_test(NAME regression.${name}
              COMMAND $<TARGET_FILE:ryushi> run ${dir}/case.toml -o ${CMAKE_CURRENT_BINARY_DIR}/${name}
                      --quiet)
-    set_tests_properties(regression.${name} PROPERTIES LABELS "regression")
+    add_test(NAME regression.${name}.check COMMAND $<TARGET_FILE:ryushi> check ${dir}/case.toml)
+    set_tests_properties(regression.${name} regression.${name}.check PROPERTIES LABELS "regression")
   endif()
 endforeach()
+
+# Bad input: exit code 1 and one clear line naming the file, line, key or particle.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+function(ryushi_error_test name pattern)
+  add_test(NAME regression.error.${name} COMMAND ${expect} "${pattern}" $<TARGET_FILE:ryushi> ${ARGN})
+  set_tests_properties(regression.error.${name} PROPERTIES LABELS "regression")
+endfunction()
+ryushi_error_test(unknown_key "unknown_key.toml:4: key 'simulation.end_tme'.*end_time" check ${bad}/unknown_key.toml)
+ryushi_error_test(wrong_unit "wrong_unit.toml:10: key 'materials.steel.young'.*mm" check ${bad}/wrong_unit.toml)
+ryushi_error_test(syntax "syntax.toml:1:[0-9]+: TOML syntax error" check ${bad}/syntax.toml)
+ryushi_error_test(outside_domain "body 'column'.*outside the domain" run ${bad}/outside_domain.toml -o ${CMAKE_CURRENT_BINARY_DIR}/bad_out)
+ryushi_error_test(overlap "bodies 'a' and 'b' overlap" check ${bad}/overlap.toml)
+ryushi_error_test(missing_file "no_such_case.toml" check ${bad}/no_such_case.toml)
+ryushi_error_test(bad_override "--set" check ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set simulation.dimension.x=1)
+ryushi_error_test(unknown_solver "simulation.solver" check ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set simulation.solver=magic)
+
+add_test(NAME regression.version COMMAND $<TARGET_FILE:ryushi> --version)
+set_tests_properties(regression.version PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION "ryushi [0-9]+\\.[0-9]+\\.[0-9]+")

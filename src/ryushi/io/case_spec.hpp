@@ -105,6 +105,8 @@ struct ProbeSpec {
   std::string statistic = "mean";  ///< "mean", "min", "max", "sum", "count"
   RegionSpec region;
   SourceRef source;
+  std::map<std::string, std::vector<Real>> values;  ///< type-specific numeric keys, SI
+  std::map<std::string, std::string> options;       ///< type-specific string keys (incl. field, statistic)
 };
 
 struct OutputSpec {

@@ -1,0 +1,163 @@
+#include "ryushi/case/particle_run.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "ryushi/case/progress.hpp"
+#include "ryushi/core/check_finite.hpp"
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/io/csv_series.hpp"
+#include "ryushi/io/pvd_collection.hpp"
+#include "ryushi/io/vtu_writer.hpp"
+
+namespace ryushi::cases {
+namespace {
+
+template <int dim>
+Vec<dim> to_vec(const io::Point& p) {
+  Vec<dim> v = Vec<dim>::Zero();
+  for (int a = 0; a < dim && a < static_cast<int>(p.size()); ++a) v[a] = p[a];
+  return v;
+}
+
+template <int dim>
+Radius make_radius(Real re_over_l0, Real l0) {
+  return Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
+}
+
+template <int dim>
+Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
+  const Real l0 = spec.simulation.particle_spacing;
+  const auto& m = spec.mps;
+  const Real re_max = l0 * std::max({m.re_number_density, m.re_gradient, m.re_laplacian});
+  neighbors::DomainBox<dim> box{to_vec<dim>(spec.simulation.domain_min), to_vec<dim>(spec.simulation.domain_max)};
+  return Context<dim>{std::move(particles),
+                      neighbors::NeighborSearch<dim>(box, re_max),
+                      {},
+                      l0,
+                      make_radius<dim>(m.re_number_density, l0),
+                      make_radius<dim>(m.re_gradient, l0),
+                      make_radius<dim>(m.re_laplacian, l0),
+                      0,
+                      0};
+}
+
+}  // namespace
+
+template <int dim>
+ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec) : spec_(spec), ctx_([&] {
+  auto setup = build_particles<dim>(spec);
+  body_reports_ = std::move(setup.bodies);
+  return make_context<dim>(spec, std::move(setup.particles));
+}()) {
+  scheme_ = make_scheme<dim>(spec_);
+  const auto ids = geometry::body_ids(spec_);
+  for (const auto& p : spec_.probes) probes_.emplace_back(p, ids, 1e-9 * ctx_.l0);
+}
+
+template <int dim>
+std::string ParticleRun<dim>::describe() const {
+  std::string out;
+  for (std::size_t b = 0; b < spec_.bodies.size(); ++b) {
+    const auto& r = body_reports_[b];
+    std::string counts;
+    for (int k = 0; k < kind_count; ++k)
+      if (r.counts[static_cast<std::size_t>(k)] > 0)
+        counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", r.counts[static_cast<std::size_t>(k)],
+                              to_string(static_cast<Kind>(k)));
+    out += fmt::format("  body '{}': {} particles ({}), spacing {:.4g} m\n", spec_.bodies[b].name, r.total(),
+                       counts, r.spacing);
+  }
+  return out;
+}
+
+template <int dim>
+RunResult ParticleRun<dim>::run(const RunOptions& options) {
+  namespace fs = std::filesystem;
+  std::ostream& log = options.log ? *options.log : std::cerr;
+  const auto& sim = spec_.simulation;
+  const std::string name = sim.name.empty() ? "case" : sim.name;
+  const fs::path out = options.output_dir;
+  std::error_code ec;
+  fs::create_directories(out / "snapshots", ec);
+  if (ec) throw Error(fmt::format("cannot create output directory '{}': {}", out.string(), ec.message()));
+  if (!spec_.probes.empty()) fs::create_directories(out / "probes", ec);
+
+  RunResult result;
+  result.pvd = out / (name + ".pvd");
+  io::PvdCollection pvd(result.pvd);
+  std::vector<io::CsvSeries> probe_files;
+  for (const auto& p : probes_) probe_files.emplace_back(out / "probes" / (p.name() + ".csv"), std::vector<std::string>{"time", "value"});
+
+  int snapshot = 0;
+  auto write_output = [&] {
+    check_finite(ctx_.particles, fmt::format("at step {} (t = {:.6g} s)", ctx_.step, ctx_.time));
+    const fs::path rel = fs::path("snapshots") / fmt::format("{}_{:06d}.vtu", name, snapshot++);
+    io::write_vtu<dim>(out / rel, ctx_.particles, ctx_.time, spec_.output.fields);
+    pvd.add(ctx_.time, rel);
+    result.last_snapshot = out / rel;
+    for (std::size_t p = 0; p < probes_.size(); ++p)
+      probe_files[p].append({ctx_.time, probes_[p].sample(ctx_.particles)});
+  };
+
+  ProgressLine progress(log, sim.end_time, options.progress && scheme_->transient(), options.terminal);
+  scheme_->initialize(ctx_);
+  write_output();
+  if (scheme_->transient()) {
+    Real next_output = spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
+    const Real eps = 1e-12 * std::max<Real>(1, sim.end_time);
+    bool written = true;
+    while (ctx_.time < sim.end_time - eps) {
+      const Real dt = scheme_->step(ctx_);
+      if (!(dt > 0)) throw SolverError(fmt::format("solver '{}' returned a non-positive time step {} at step {}",
+                                                   sim.solver, dt, ctx_.step));
+      ctx_.time += dt;
+      ++ctx_.step;
+      written = false;
+      if (ctx_.time >= next_output - eps) {
+        write_output();
+        written = true;
+        while (next_output <= ctx_.time + eps) next_output += spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
+      }
+      progress.update(ctx_.step, ctx_.time);
+    }
+    if (!written) write_output();
+    progress.finish(ctx_.step, ctx_.time);
+  }
+
+  auto& s = result.summary;
+  s.case_file = spec_.file;
+  s.case_name = name;
+  s.version = RYUSHI_VERSION;
+  s.wall_time_s = progress.elapsed();
+  s.simulated_time = ctx_.time;
+  s.steps = ctx_.step;
+  s.particles = ctx_.particles.local_count();
+  s.statistics = scheme_->statistics();
+  s.info["solver"] = sim.solver;
+  s.info["dimension"] = std::to_string(dim);
+  s.info["threads"] = std::to_string(num_threads());
+  s.info["snapshots"] = std::to_string(snapshot);
+  s.info["pvd"] = result.pvd.filename().string();
+  for (std::size_t b = 0; b < spec_.bodies.size(); ++b)
+    s.statistics["particles." + spec_.bodies[b].name] = body_reports_[b].total();
+  result.summary_file = out / "summary.json";
+  io::write_run_summary(result.summary_file, s);
+  return result;
+}
+
+template class ParticleRun<2>;
+template class ParticleRun<3>;
+
+std::unique_ptr<Simulation> make_simulation(const io::CaseSpec& spec) {
+  switch (spec.simulation.dimension) {
+    case 2: return std::make_unique<ParticleRun<2>>(spec);
+    case 3: return std::make_unique<ParticleRun<3>>(spec);
+    default:
+      throw InputError(fmt::format("{}: key 'simulation.dimension': must be 2 or 3, got {}", spec.file,
+                                   spec.simulation.dimension));
+  }
+}
+
+}  // namespace ryushi::cases

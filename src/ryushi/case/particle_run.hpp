@@ -1,0 +1,34 @@
+#pragma once
+// ParticleRun<dim>: a Simulation over one particle store: the time loop, the output cadence
+// (VTU snapshots + PVD series, probe CSVs, the run summary) and the progress line. The physics
+// is the TimeScheme named by the case.
+#include <memory>
+#include <vector>
+
+#include "ryushi/case/field_probe.hpp"
+#include "ryushi/case/particle_setup.hpp"
+#include "ryushi/case/simulation.hpp"
+#include "ryushi/case/time_scheme.hpp"
+
+namespace ryushi::cases {
+
+template <int dim>
+class ParticleRun final : public Simulation {
+ public:
+  explicit ParticleRun(const io::CaseSpec& spec);
+  int dimension() const override { return dim; }
+  long particle_count() const override { return ctx_.particles.local_count(); }
+  std::string describe() const override;
+  RunResult run(const RunOptions& options) override;
+
+  const Context<dim>& context() const { return ctx_; }
+
+ private:
+  io::CaseSpec spec_;
+  std::vector<geometry::GenerationReport> body_reports_;
+  Context<dim> ctx_;
+  std::unique_ptr<TimeScheme<dim>> scheme_;
+  std::vector<FieldProbe<dim>> probes_;
+};
+
+}  // namespace ryushi::cases

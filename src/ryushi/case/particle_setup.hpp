@@ -1,0 +1,24 @@
+#pragma once
+// Build the particles of a case: every body's generator, the overlap and domain checks, the
+// initial conditions, and a spatial (Morton) reordering so neighbours sit close in memory.
+#include <vector>
+
+#include "ryushi/core/particle_store.hpp"
+#include "ryushi/geometry/particle_batch.hpp"
+#include "ryushi/io/case_spec.hpp"
+
+namespace ryushi::cases {
+
+template <int dim>
+struct ParticleSetup {
+  ParticleStore<dim> particles;
+  std::vector<geometry::GenerationReport> bodies;  ///< one per case body, in case order
+};
+
+/// Throws InputError naming the body (and file/line) when bodies overlap (two particles of
+/// different bodies closer than half a spacing), a particle lies outside the domain, or a body
+/// generates no particle.
+template <int dim>
+ParticleSetup<dim> build_particles(const io::CaseSpec& spec);
+
+}  // namespace ryushi::cases

@@ -1,0 +1,24 @@
+#include "ryushi/case/scheme_particles_only.hpp"
+
+#include "ryushi/fluid/free_surface.hpp"
+#include "ryushi/operators/number_density.hpp"
+
+namespace ryushi::cases {
+
+template <int dim>
+void ParticlesOnlyScheme<dim>::initialize(Context<dim>& ctx) {
+  ctx.update_neighbors();
+  auto& n = ctx.particles.template add<field::NumberDensity>();
+  operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re,
+                                 std::span<Real>(n.data(), static_cast<std::size_t>(ctx.particles.local_count())));
+  const Index surface = fluid::mark_free_surface(
+      ctx.particles, fluid::FreeSurfaceParams{ctx.number_density.lattice.n0, beta_});
+  stats_["n0"] = ctx.number_density.lattice.n0;
+  stats_["free_surface_particles"] = static_cast<double>(surface);
+  stats_["neighbour_entries"] = static_cast<double>(ctx.neighbors.entries());
+}
+
+template class ParticlesOnlyScheme<2>;
+template class ParticlesOnlyScheme<3>;
+
+}  // namespace ryushi::cases

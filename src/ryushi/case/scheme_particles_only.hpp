@@ -1,0 +1,23 @@
+#pragma once
+// Solver "none": no time march. Builds the particles, then computes the MPS diagnostics that
+// every later solver starts from: number density n_i (8) at re_number_density and the
+// free-surface flag n_i < beta n0. Useful to check a geometry before a long run.
+#include "ryushi/case/time_scheme.hpp"
+
+namespace ryushi::cases {
+
+template <int dim>
+class ParticlesOnlyScheme final : public TimeScheme<dim> {
+ public:
+  explicit ParticlesOnlyScheme(const io::CaseSpec& spec) : beta_(spec.mps.surface_threshold) {}
+  void initialize(Context<dim>& ctx) override;
+  bool transient() const override { return false; }
+  Real step(Context<dim>&) override { return 0; }
+  std::map<std::string, double> statistics() const override { return stats_; }
+
+ private:
+  Real beta_;
+  std::map<std::string, double> stats_;
+};
+
+}  // namespace ryushi::cases

@@ -1,0 +1,45 @@
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "ryushi/case/scheme_particles_only.hpp"
+#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/core/error.hpp"
+
+namespace ryushi::cases {
+namespace {
+
+template <int dim>
+std::map<std::string, SchemeFactory<dim>> register_builtin_schemes() {
+  std::map<std::string, SchemeFactory<dim>> r;
+  r["none"] = [](const io::CaseSpec& s) { return std::make_unique<ParticlesOnlyScheme<dim>>(s); };
+  return r;
+}
+
+template <int dim>
+const std::map<std::string, SchemeFactory<dim>>& registry() {
+  static const auto r = register_builtin_schemes<dim>();
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> scheme_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : registry<2>()) names.push_back(name);
+  return names;
+}
+
+template <int dim>
+std::unique_ptr<TimeScheme<dim>> make_scheme(const io::CaseSpec& spec) {
+  const auto& r = registry<dim>();
+  auto it = r.find(spec.simulation.solver);
+  if (it == r.end())
+    throw InputError(fmt::format("{}: key 'simulation.solver': unknown solver '{}' (known: {})",
+                                 spec.file, spec.simulation.solver, fmt::join(scheme_names(), ", ")));
+  return it->second(spec);
+}
+
+template std::unique_ptr<TimeScheme<2>> make_scheme<2>(const io::CaseSpec&);
+template std::unique_ptr<TimeScheme<3>> make_scheme<3>(const io::CaseSpec&);
+
+}  // namespace ryushi::cases

@@ -1,0 +1,42 @@
+#pragma once
+// Simulation: the non-template face of a run. make_simulation(spec) switches on the case's
+// dimension once and builds everything (particles, scheme, probes), so `ryushi check` catches
+// every input error before a run starts; run() then marches and writes the output.
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "ryushi/io/case_spec.hpp"
+#include "ryushi/io/run_summary.hpp"
+
+namespace ryushi::cases {
+
+struct RunOptions {
+  std::filesystem::path output_dir;  ///< created if absent
+  bool progress = true;              ///< print a progress line on `log`
+  bool terminal = false;             ///< redraw the progress line in place
+  std::ostream* log = nullptr;       ///< progress and messages; null = std::cerr
+};
+
+struct RunResult {
+  io::RunSummary summary;
+  std::filesystem::path pvd;            ///< the ParaView time series
+  std::filesystem::path last_snapshot;  ///< the last VTU written
+  std::filesystem::path summary_file;   ///< summary.json
+};
+
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+  virtual int dimension() const = 0;
+  virtual long particle_count() const = 0;
+  /// One line per body: name, kind and particle counts.
+  virtual std::string describe() const = 0;
+  virtual RunResult run(const RunOptions& options) = 0;
+};
+
+/// Builds particles, scheme and probes; throws InputError for anything wrong in the case.
+std::unique_ptr<Simulation> make_simulation(const io::CaseSpec& spec);
+
+}  // namespace ryushi::cases

@@ -1,0 +1,73 @@
+#pragma once
+// ParticleBatch<dim>: particles made by a generator or read from a file, appended to a store in
+// one step (so a generator that throws leaves the store unchanged), and the GenerationReport
+// that says what was added.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "ryushi/core/kind.hpp"
+#include "ryushi/core/particle_store.hpp"
+
+namespace ryushi::geometry {
+
+template <int dim>
+struct ParticleBatch {
+  std::vector<Vec<dim>> positions;
+  std::vector<Kind> kinds;
+  std::vector<Real> spacings;  ///< field::Spacing of each particle (l0 of its arrangement)
+  std::size_t size() const { return positions.size(); }
+  void push_back(const Vec<dim>& x, Kind k, Real spacing) {
+    positions.push_back(x);
+    kinds.push_back(k);
+    spacings.push_back(spacing);
+  }
+};
+
+/// What one body added to a store: particles [first, first + total()).
+struct GenerationReport {
+  std::array<Index, kind_count> counts{};
+  Index first = 0;
+  /// The body's particle spacing; for a line, the spacing actually used (adjusted so that the
+  /// row fits the segment exactly). CSV bodies: the default for rows without a spacing column.
+  Real spacing = 0;
+  Index count(Kind k) const { return counts[static_cast<std::size_t>(k)]; }
+  Index total() const {
+    Index n = 0;
+    for (Index c : counts) n += c;
+    return n;
+  }
+};
+
+/// Append `batch` as local particles of body `body_id`. Always writes field::Spacing (added to
+/// the store if absent); writes field::Velocity = `velocity` when given (added if absent).
+template <int dim>
+GenerationReport append_batch(const ParticleBatch<dim>& batch, int body_id, const std::optional<Vec<dim>>& velocity,
+                              ParticleStore<dim>& store) {
+  GenerationReport report;
+  report.first = store.local_count();
+  if (store.halo_count() != 0) throw Error("geometry: cannot add particles while the store has a halo");
+  const Index n = static_cast<Index>(batch.size());
+  store.template add<field::Spacing>();
+  if (velocity) store.template add<field::Velocity>();
+  store.resize(report.first + n);
+  auto& x = store.template get<field::Position>();
+  auto& kind = store.template get<field::ParticleKind>();
+  auto& body = store.template get<field::Body>();
+  auto& spacing = store.template get<field::Spacing>();
+  for (Index p = 0; p < n; ++p) {
+    const Index i = report.first + p;
+    x[i] = batch.positions[static_cast<std::size_t>(p)];
+    kind[i] = batch.kinds[static_cast<std::size_t>(p)];
+    body[i] = body_id;
+    spacing[i] = batch.spacings[static_cast<std::size_t>(p)];
+    ++report.counts[static_cast<std::size_t>(kind[i])];
+  }
+  if (velocity) {
+    auto& v = store.template get<field::Velocity>();
+    for (Index p = 0; p < n; ++p) v[report.first + p] = *velocity;
+  }
+  return report;
+}
+
+}  // namespace ryushi::geometry

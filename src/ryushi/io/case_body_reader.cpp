@@ -1,0 +1,166 @@
+#include "ryushi/io/case_body_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/io/case_shape_reader.hpp"
+
+namespace ryushi::io {
+
+namespace {
+
+/// A key that must not appear here, with the reason.
+void reject(TableReader& t, std::string_view key, const std::string& why) {
+  if (t.has(key)) t.fail(key, why);
+}
+
+}  // namespace
+
+void check_name(const TableReader& parent, const std::string& name) {
+  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  parent.check(ok, name, "a name may contain only letters, digits, '_' and '-'");
+}
+
+MaterialSpec read_material(const std::string& name, TableReader& t, int dimension) {
+  MaterialSpec m;
+  m.name = name;
+  m.source = t.ref();
+  m.model = t.required_choice("model", {"fluid", "elastic"});
+  m.density = t.required_quantity("density", dims::density);
+  t.check(m.density > 0, "density", fmt::format("must be > 0 (got {})", m.density));
+  if (m.model == "fluid") {
+    for (const char* k : {"young", "poisson", "plane"})
+      reject(t, k, "a key of model 'elastic', not of model 'fluid'");
+    m.kinematic_viscosity = t.optional_quantity("kinematic_viscosity", dims::kinematic_viscosity, 0);
+    t.check(m.kinematic_viscosity >= 0, "kinematic_viscosity",
+            fmt::format("must be >= 0 (got {})", m.kinematic_viscosity));
+  } else {
+    reject(t, "kinematic_viscosity", "a key of model 'fluid', not of model 'elastic'");
+    m.young = t.required_quantity("young", dims::pressure);
+    t.check(m.young > 0, "young", fmt::format("must be > 0 (got {})", m.young));
+    m.poisson = t.required_quantity("poisson", dims::none);
+    t.check(m.poisson >= 0 && m.poisson < 0.5, "poisson",
+            fmt::format("must be in [0, 0.5) (got {})", m.poisson));
+    if (dimension == 3) reject(t, "plane", "only for 2D cases (plane stress or plane strain)");
+    m.plane = t.optional_choice("plane", {"stress", "strain"}, "stress");
+  }
+  t.finish();
+  return m;
+}
+
+BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec,
+                   const std::string& base_dir) {
+  const int d = spec.simulation.dimension;
+  BodySpec b;
+  b.name = name;
+  b.source = t.ref();
+  if (t.has("kind") && t.node("kind")->value<std::string>() == "dummy")
+    t.fail("kind", "a 'dummy' body makes no sense on its own: wall bodies get dummy layers "
+                   "(dummy_layers) behind their wall layers");
+  b.kind = *kind_from_string(t.required_choice("kind", {"fluid", "wall", "solid", "thin_wall"}));
+  const bool wall = b.kind == Kind::wall;
+
+  // Material: none for walls; fluid -> model fluid, solid / thin_wall -> model elastic.
+  if (wall) {
+    reject(t, "material", "wall bodies take no material");
+  } else {
+    b.material = t.required<std::string>("material");
+    const MaterialSpec* m = spec.find_material(b.material);
+    if (!m) {
+      std::vector<std::string> names;
+      for (const auto& mat : spec.materials) names.push_back(mat.name);
+      const std::string near = closest_match(b.material, names);
+      t.fail("material", fmt::format("no material '{}' (materials: {}){}", b.material,
+                                     names.empty() ? "none" : join(names),
+                                     near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+    }
+    const std::string wanted = b.kind == Kind::fluid ? "fluid" : "elastic";
+    t.check(m->model == wanted, "material",
+            fmt::format("material '{}' has model '{}', but a {} body needs model '{}'", m->name,
+                        m->model, to_string(b.kind), wanted));
+  }
+
+  // Geometry: exactly one of shape and csv_file.
+  const bool has_shape = t.has("shape"), has_csv = t.has("csv_file");
+  if (has_shape && has_csv) t.fail("csv_file", "give either shape or csv_file, not both");
+  if (!has_shape && !has_csv)
+    t.fail("shape", "missing: a body needs a shape (table with type = ...) or a csv_file");
+  if (has_shape) {
+    TableReader s = t.required_table("shape");
+    b.shape = read_shape(s, d);
+    const std::string type = shape_type(*b.shape, d);
+    if (type == "line")
+      s.check(b.kind == Kind::thin_wall || wall, "type",
+              fmt::format("a line makes a row of particles: only for thin_wall or wall bodies, "
+                          "not {}", to_string(b.kind)));
+    else if (b.kind == Kind::thin_wall && d == 2)
+      s.check(false, "type", fmt::format("a 2D thin_wall body is a row of particles: "
+                                         "type must be 'line' (got '{}')", type));
+  } else {
+    b.csv_file = t.required<std::string>("csv_file");
+    t.check(!b.csv_file.empty(), "csv_file", "must not be empty");
+    std::filesystem::path p(b.csv_file);
+    if (p.is_relative() && !base_dir.empty()) b.csv_file = (std::filesystem::path(base_dir) / p).lexically_normal().string();
+  }
+
+  b.spacing = t.optional_quantity("spacing", dims::length, spec.simulation.particle_spacing);
+  t.check(b.spacing > 0, "spacing", fmt::format("must be > 0 (got {})", b.spacing));
+  b.lattice_offset = t.optional_vector("lattice_offset", dims::none, d, Point(d, 0.5));
+  for (Real o : b.lattice_offset)
+    t.check(o >= 0 && o < 1, "lattice_offset",
+            fmt::format("components are fractions of spacing in [0, 1) (got {})", o));
+
+  const std::string placement = t.optional_choice("placement", {"inside", "outside"}, "inside");
+  b.placement = placement == "outside" ? Placement::outside : Placement::inside;
+  if (b.placement == Placement::outside) {
+    t.check(wall, "placement", fmt::format("'outside' (a tank around the shape) is only for wall "
+                                           "bodies, not {}", to_string(b.kind)));
+    t.check(b.shape.has_value(), "placement", "'outside' needs a shape, not a csv_file");
+    t.check(!std::holds_alternative<LineShape>(*b.shape), "placement",
+            "a line has no outside: use placement = 'inside'");
+  }
+
+  if (wall) {
+    b.wall_layers = t.optional<int>("wall_layers", 2);
+    b.dummy_layers = t.optional<int>("dummy_layers", 2);
+    t.check(b.wall_layers >= 0, "wall_layers", fmt::format("must be >= 0 (got {})", b.wall_layers));
+    t.check(b.dummy_layers >= 0, "dummy_layers",
+            fmt::format("must be >= 0 (got {})", b.dummy_layers));
+    t.check(b.wall_layers + b.dummy_layers >= 1, "wall_layers",
+            "wall_layers + dummy_layers must be at least 1");
+  } else {
+    for (const char* k : {"wall_layers", "dummy_layers"})
+      reject(t, k, fmt::format("only for wall bodies, not {}", to_string(b.kind)));
+  }
+
+  if (t.has("open_sides")) {
+    const bool box = b.shape && std::holds_alternative<BoxShape>(*b.shape);
+    t.check(wall && b.placement == Placement::outside && box, "open_sides",
+            fmt::format("only for wall bodies with placement = 'outside' around a {}",
+                        d == 2 ? "rectangle" : "box"));
+    std::vector<std::string> sides = {"xmin", "xmax", "ymin", "ymax"};
+    if (d == 3) sides.insert(sides.end(), {"zmin", "zmax"});
+    b.open_sides = t.required<std::vector<std::string>>("open_sides");
+    for (std::size_t i = 0; i < b.open_sides.size(); ++i) {
+      const auto& s = b.open_sides[i];
+      t.check(std::find(sides.begin(), sides.end(), s) != sides.end(), "open_sides",
+              fmt::format("'{}' is not a side (expected any of {})", s, join(sides)));
+      t.check(std::find(b.open_sides.begin(), b.open_sides.begin() + i, s) ==
+                  b.open_sides.begin() + i,
+              "open_sides", fmt::format("'{}' is given twice", s));
+    }
+    t.check(b.open_sides.size() < sides.size(), "open_sides", "every side is open: no wall left");
+  }
+
+  b.initial_velocity = t.optional_vector("initial_velocity", dims::velocity, d, {});
+  t.finish();
+  return b;
+}
+
+}  // namespace ryushi::io

@@ -1,0 +1,203 @@
+#include "ryushi/io/case_reader.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/io/case_body_reader.hpp"
+#include "ryushi/io/case_overrides.hpp"
+#include "ryushi/io/case_registry.hpp"
+#include "ryushi/io/case_shape_reader.hpp"
+#include "ryushi/io/toml_table_reader.hpp"
+
+namespace ryushi::io {
+
+namespace {
+
+SimulationSpec read_simulation(TableReader& t, const std::string& default_name) {
+  SimulationSpec s;
+  s.name = t.optional<std::string>("name", default_name);
+  s.dimension = t.required<int>("dimension");
+  t.check(s.dimension == 2 || s.dimension == 3, "dimension",
+          fmt::format("must be 2 or 3 (got {})", s.dimension));
+  const int d = s.dimension;
+  s.solver = t.optional_choice("solver", solver_names(), "none");
+  s.particle_spacing = t.required_quantity("particle_spacing", dims::length);
+  t.check(s.particle_spacing > 0, "particle_spacing",
+          fmt::format("must be > 0 (got {})", s.particle_spacing));
+  s.end_time = t.optional_quantity("end_time", dims::time, 0);
+  t.check(s.end_time >= 0, "end_time", fmt::format("must be >= 0 (got {})", s.end_time));
+  s.time_step = t.optional_quantity("time_step", dims::time, 0);
+  t.check(s.time_step >= 0, "time_step", fmt::format("must be >= 0 (got {})", s.time_step));
+  t.check(s.end_time == 0 || s.time_step <= s.end_time, "time_step",
+          fmt::format("{} exceeds end_time {}", s.time_step, s.end_time));
+  s.domain_min = t.required_vector("domain_min", dims::length, d);
+  s.domain_max = t.required_vector("domain_max", dims::length, d);
+  for (int i = 0; i < d; ++i)
+    t.check(s.domain_min[i] < s.domain_max[i], "domain_max",
+            fmt::format("component {} ({}) must exceed domain_min's ({})", i, s.domain_max[i],
+                        s.domain_min[i]));
+  s.gravity = t.optional_vector("gravity", dims::acceleration, d, Point(d, 0.0));
+  t.finish();
+  return s;
+}
+
+MpsSpec read_mps(TableReader& t) {
+  MpsSpec m;
+  auto radius = [&](const char* key, Real fallback) {
+    const Real r = t.optional_quantity(key, dims::none, fallback);
+    t.check(r > 1, key, fmt::format("must be > 1 (in units of particle_spacing; got {})", r));
+    return r;
+  };
+  m.re_number_density = radius("re_number_density", m.re_number_density);
+  m.re_gradient = radius("re_gradient", m.re_gradient);
+  m.re_laplacian = radius("re_laplacian", m.re_laplacian);
+  m.surface_threshold = t.optional_quantity("surface_threshold", dims::none, m.surface_threshold);
+  t.check(m.surface_threshold > 0 && m.surface_threshold < 1, "surface_threshold",
+          fmt::format("must be in (0, 1) (got {})", m.surface_threshold));
+  t.finish();
+  return m;
+}
+
+OutputSpec read_output(TableReader& t) {
+  OutputSpec o;
+  o.interval = t.optional_quantity("interval", dims::time, 0);
+  t.check(o.interval >= 0, "interval", fmt::format("must be >= 0 (got {})", o.interval));
+  o.fields = t.optional<std::vector<std::string>>("fields", {});
+  o.picture = t.optional<bool>("picture", o.picture);
+  o.picture_field = t.optional<std::string>("picture_field", o.picture_field);
+  t.check(!o.picture_field.empty(), "picture_field", "must not be empty");
+  t.finish();
+  return o;
+}
+
+/// The registered keys of `schema`, into `values` (SI) and `options`.
+void read_typed_keys(TableReader& t, const TypeSchema& schema, int dimension,
+                     std::map<std::string, std::vector<Real>>& values,
+                     std::map<std::string, std::string>& options) {
+  for (const auto& k : schema.keys) {
+    switch (k.value) {
+      case KeySchema::Value::number:
+        if (k.required || t.has(k.name)) values[k.name] = {t.required_quantity(k.name, k.dimension)};
+        break;
+      case KeySchema::Value::vector:
+        if (k.required || t.has(k.name))
+          values[k.name] = t.required_vector(k.name, k.dimension, dimension);
+        break;
+      case KeySchema::Value::string:
+        if (!k.choices.empty())
+          options[k.name] = k.required ? t.required_choice(k.name, k.choices)
+                                       : t.optional_choice(k.name, k.choices, k.fallback);
+        else
+          options[k.name] = k.required ? t.required<std::string>(k.name)
+                                       : t.optional<std::string>(k.name, k.fallback);
+        break;
+    }
+  }
+}
+
+std::vector<std::string> body_names(const CaseSpec& spec) {
+  std::vector<std::string> names;
+  for (const auto& b : spec.bodies) names.push_back(b.name);
+  return names;
+}
+
+BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec) {
+  BoundarySpec b;
+  b.name = name;
+  b.source = t.ref();
+  b.type = t.required_choice("type", type_names(boundary_types()));
+  TableReader region = t.required_table("region");
+  b.region = read_region(region, spec.simulation.dimension, body_names(spec));
+  read_typed_keys(t, *find_type(boundary_types(), b.type), spec.simulation.dimension, b.values,
+                  b.options);
+  t.finish();
+  return b;
+}
+
+ProbeSpec read_probe(const std::string& name, TableReader& t, const CaseSpec& spec) {
+  ProbeSpec p;
+  p.name = name;
+  p.source = t.ref();
+  p.type = t.required_choice("type", type_names(probe_types()));
+  TableReader region = t.required_table("region");
+  p.region = read_region(region, spec.simulation.dimension, body_names(spec));
+  read_typed_keys(t, *find_type(probe_types(), p.type), spec.simulation.dimension, p.values,
+                  p.options);
+  if (auto f = p.options.find("field"); f != p.options.end()) p.field = f->second;
+  if (auto s = p.options.find("statistic"); s != p.options.end()) p.statistic = s->second;
+  t.finish();
+  return p;
+}
+
+}  // namespace
+
+CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
+                    const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, std::string_view(source_name));
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_name,
+                                 e.source().begin.line, e.source().begin.column,
+                                 e.description()));
+  }
+  const TomlContext context{source_name, apply_overrides(root, overrides)};
+  TableReader top(root, "", context, 1);
+  // The top-level tables first, so a misspelt one is reported before what it leaves missing.
+  for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes"})
+    top.node(name);
+  top.finish();
+  const std::filesystem::path file(source_name);
+  const std::string base_dir = file.parent_path().string();
+
+  CaseSpec spec;
+  spec.file = source_name;
+  {
+    TableReader t = top.required_table("simulation");
+    spec.simulation = read_simulation(t, file.stem().string());
+  }
+  const int d = spec.simulation.dimension;
+  if (auto t = top.optional_table("mps")) spec.mps = read_mps(*t);
+  if (auto t = top.optional_table("output")) spec.output = read_output(*t);
+  if (auto t = top.optional_table("materials"))
+    for (auto& [name, m] : t->sub_tables()) {
+      check_name(*t, name);
+      spec.materials.push_back(read_material(name, m, d));
+    }
+  {
+    if (!top.has("bodies")) top.fail("bodies", "missing: a case needs at least one [bodies.NAME]");
+    TableReader t = top.required_table("bodies");
+    for (auto& [name, b] : t.sub_tables()) {
+      check_name(t, name);
+      spec.bodies.push_back(read_body(name, b, spec, base_dir));
+    }
+    if (spec.bodies.empty())
+      throw InputError(t.ref().where() + ": no bodies: a case needs at least one [bodies.NAME]");
+  }
+  if (auto t = top.optional_table("boundary"))
+    for (auto& [name, b] : t->sub_tables()) {
+      check_name(*t, name);
+      spec.boundaries.push_back(read_boundary(name, b, spec));
+    }
+  if (auto t = top.optional_table("probes"))
+    for (auto& [name, p] : t->sub_tables()) {
+      check_name(*t, name);
+      spec.probes.push_back(read_probe(name, p, spec));
+    }
+  return spec;
+}
+
+CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open the case file", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), path, overrides);
+}
+
+}  // namespace ryushi::io

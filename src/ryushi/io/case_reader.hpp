@@ -1,0 +1,25 @@
+#pragma once
+// Case files: TOML -> a validated CaseSpec in SI units. Every key, its type, unit, default and
+// range is documented in docs/case-format.md.
+//
+// Errors are InputError "FILE:LINE: key 'a.b.c': what is wrong (expected ...)"; a TOML syntax
+// error is "FILE:LINE:COLUMN: TOML syntax error: ..."; a key set by --set reads "--set: key ...".
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ryushi/io/case_spec.hpp"
+
+namespace ryushi::io {
+
+/// Read and validate the case file at `path`. `overrides` are "a.b.c=VALUE" strings from
+/// `--set`, applied to the parsed tree before validation (see case_overrides.hpp). Relative
+/// paths in the case (a body's csv_file) are resolved against the case file's directory.
+CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The same from text; `source_name` names the text in messages and its directory resolves
+/// relative paths.
+CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
+                    const std::vector<std::string>& overrides = {});
+
+}  // namespace ryushi::io

@@ -1,0 +1,32 @@
+#pragma once
+// Shapes and regions of a case file: [bodies.NAME.shape], region = { shape, bodies, kinds }.
+//
+//   type = "rectangle" (2D) | "box" (3D):  min, max                  (m; min < max)
+//   type = "polygon"   (2D):               vertices = [[x, y], ...]  (m; >= 3, simple)
+//   type = "circle"    (2D) | "sphere" (3D): center, radius          (m; radius > 0)
+//   type = "annulus"   (2D):               center, inner_radius, outer_radius (0 < inner < outer)
+//   type = "cylinder"  (3D):               center (base), axis (direction, -), radius, height,
+//                                          inner_radius (default 0: solid; 0 <= inner < radius)
+//   type = "half_space":                   point (m), normal (-): (x - point) . normal >= 0
+//   type = "line":                         start, end (m; start != end)
+#include <string>
+#include <vector>
+
+#include "ryushi/io/case_spec.hpp"
+#include "ryushi/io/toml_table_reader.hpp"
+
+namespace ryushi::io {
+
+/// The case-file name of a shape's type in `dimension` ("rectangle" or "box" for a BoxShape).
+std::string shape_type(const ShapeSpec& shape, int dimension);
+
+/// Read a shape table (and finish() it). Throws InputError for a wrong key, a shape of the other
+/// dimension or a degenerate shape.
+ShapeSpec read_shape(TableReader& table, int dimension);
+
+/// Read a region table: optional shape, bodies (each must be in `body_names`), kinds; at least
+/// one of them. A "line" shape encloses nothing and is refused.
+RegionSpec read_region(TableReader& table, int dimension,
+                       const std::vector<std::string>& body_names);
+
+}  // namespace ryushi::io

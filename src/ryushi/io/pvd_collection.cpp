@@ -1,0 +1,51 @@
+#include "ryushi/io/pvd_collection.hpp"
+
+#include <fmt/format.h>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/io/atomic_file.hpp"
+
+namespace ryushi::io {
+namespace {
+std::string xml_attribute(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+PvdCollection::PvdCollection(std::filesystem::path pvd_file) : path_(std::move(pvd_file)) { write(); }
+
+void PvdCollection::add(double time, const std::filesystem::path& vtu_relative) {
+  if (!entries_.empty() && time < entries_.back().time)
+    throw Error(fmt::format("PVD collection '{}': snapshot '{}' at time {} is before the last one ({})",
+                            path_.string(), vtu_relative.generic_string(), time, entries_.back().time));
+  entries_.push_back({time, vtu_relative.generic_string()});
+  write();
+}
+
+std::filesystem::path snapshot_relative_path(std::string_view case_name, long index) {
+  return std::filesystem::path("snapshots") / fmt::format("{}_{:06d}.vtu", case_name, index);
+}
+
+void PvdCollection::write() const {
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
+  for (const Entry& e : entries_)
+    xml += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time,
+                       xml_attribute(e.file));
+  xml += "  </Collection>\n</VTKFile>\n";
+  write_text_atomically(path_, xml);
+}
+
+}  // namespace ryushi::io
