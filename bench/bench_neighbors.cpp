@@ -3,7 +3,8 @@
 //
 //   build_cell_order: particles already in Morton cell order (spatial_order applied once)
 //   build_row_order:  the lattice in row-major order (axis 0 fastest)
-//   spatial_order:    computing the permutation only
+//   spatial_order:    computing the permutation only, from a row-ordered lattice, over the
+//                     cells of an existing CellGrid (a simulation reuses its search's grid)
 //   reorder:          spatial_order + ParticleStore::permute of a fluid store (position, kind,
 //                     body, id, velocity, pressure, number density), in the steady state where
 //                     the store is already (nearly) in order
@@ -53,9 +54,9 @@ template <int dim>
 void spatial_order_only(benchmark::State& state) {
   const int m = lattice_side<dim>(state.range(0));
   const auto x = lattice<dim>(m);
-  const auto box = lattice_box<dim>(m);
+  const neighbors::CellGrid<dim> grid(lattice_box<dim>(m), radius);
   for (auto _ : state) {
-    auto order = neighbors::spatial_order<dim>(std::span<const Vec<dim>>(x), box, radius);
+    auto order = neighbors::spatial_order<dim>(std::span<const Vec<dim>>(x), grid);
     benchmark::DoNotOptimize(order.data());
   }
   state.counters["particles"] = static_cast<double>(x.size());
@@ -66,7 +67,7 @@ template <int dim>
 void reorder(benchmark::State& state) {
   const int m = lattice_side<dim>(state.range(0));
   const auto x = lattice<dim>(m);
-  const auto box = lattice_box<dim>(m);
+  const neighbors::CellGrid<dim> grid(lattice_box<dim>(m), radius);
   ParticleStore<dim> store;
   store.resize(static_cast<Index>(x.size()));
   std::copy(x.begin(), x.end(), store.template get<field::Position>().begin());
@@ -75,7 +76,7 @@ void reorder(benchmark::State& state) {
   store.template add<field::NumberDensity>();
   for (auto _ : state) {
     const auto& pos = store.template get<field::Position>();
-    const auto order = neighbors::spatial_order<dim>(std::span<const Vec<dim>>(pos), box, radius);
+    const auto order = neighbors::spatial_order<dim>(std::span<const Vec<dim>>(pos), grid);
     store.permute(order);
     benchmark::ClobberMemory();
   }

@@ -8,8 +8,9 @@
 Input: a .vtu written by ryushi (io/vtu_writer) or a .pvd collection (its last snapshot, or the
 one nearest --time). Colours: `kind` is categorical (fluid, wall, dummy, solid, thin_wall) with
 a legend; any other field gets a colour bar; vector fields show their magnitude unless
---component picks one. 3D snapshots are drawn projected on --plane (default xz), nearest
-particles on top. Markers are one particle spacing wide (the `spacing` field, else the median
+--component picks one. 3D snapshots show the layer of particles nearest the middle (or
+--slice-at) along the axis normal to --plane (default xz); --project draws all of them
+projected, nearest on top. Markers are one particle spacing wide (the `spacing` field, else the median
 nearest-neighbour distance). Needs numpy and matplotlib only; exits 1 with a one-line message
 on a bad file or unknown field.
 """
@@ -44,6 +45,11 @@ def parse_args(argv):
     p.add_argument("--title", help="title (default: snapshot name, time, particle count)")
     p.add_argument("--time", type=float, help="with a .pvd: the snapshot nearest this time (default: last)")
     p.add_argument("--plane", choices=sorted(PLANES), help="3D: projection plane (default xz)")
+    p.add_argument("--slice-at", type=float, default=None,
+                   help="3D: draw the layer of particles nearest this coordinate along the axis normal to "
+                        "--plane (default: the middle of the particles' extent)")
+    p.add_argument("--project", action="store_true",
+                   help="3D: draw every particle projected on --plane instead of one layer")
     p.add_argument("--dpi", type=int, default=150, help=argparse.SUPPRESS)
     return p.parse_args(argv)
 
@@ -121,10 +127,18 @@ def render(args):
         a, b, depth, side = PLANES["xy"]
     else:
         a, b, depth, side = PLANES[args.plane or "xz"]
-    order = np.argsort(side * snap.points[:, depth], kind="stable")  # nearest to the viewer drawn last
-    x, y, values = snap.points[order, a], snap.points[order, b], values[order]
-
     spacing = particle_spacing(snap)
+    keep = np.arange(n)
+    layer = None
+    if not snap.is_2d and not args.project and n:
+        # One layer of particles (half a spacing either side of the plane nearest --slice-at):
+        # a projection would show only the walls in front of what is inside.
+        d = snap.points[:, depth]
+        target = args.slice_at if args.slice_at is not None else 0.5 * (d.min() + d.max())
+        layer = d[np.argmin(np.abs(d - target))]
+        keep = np.nonzero(np.abs(d - layer) <= 0.5 * spacing)[0]
+    order = keep[np.argsort(side * snap.points[keep, depth], kind="stable")]  # nearest drawn last
+    x, y, values = snap.points[order, a], snap.points[order, b], values[order]
     if n:
         lo = np.array([x.min(), y.min()]) - spacing
         hi = np.array([x.max(), y.max()]) + spacing
@@ -160,7 +174,12 @@ def render(args):
     else:
         t = snap.time
         title = f"{vtu_path.stem}   t = {t:.6g} s" if t is not None else vtu_path.stem
-        title += f"   ({n} particles{'' if snap.is_2d else ', projected on ' + 'xyz'[a] + 'xyz'[b]})"
+        if snap.is_2d:
+            title += f"   ({n} particles)"
+        elif layer is None:
+            title += f"   ({n} particles, projected on {'xyz'[a]}{'xyz'[b]})"
+        else:
+            title += f"\n{len(order)} of {n} particles: layer {'xyz'[depth]} = {layer:.4g} m"
     ax.set_title(title)
 
     # Marker diameter: 0.95 particle spacing (a hairline gap shows the arrangement), in points,

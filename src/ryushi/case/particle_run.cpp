@@ -15,13 +15,6 @@ namespace ryushi::cases {
 namespace {
 
 template <int dim>
-Vec<dim> to_vec(const io::Point& p) {
-  Vec<dim> v = Vec<dim>::Zero();
-  for (int a = 0; a < dim && a < static_cast<int>(p.size()); ++a) v[a] = p[a];
-  return v;
-}
-
-template <int dim>
 Radius make_radius(Real re_over_l0, Real l0) {
   return Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
 }
@@ -31,9 +24,8 @@ Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles
   const Real l0 = spec.simulation.particle_spacing;
   const auto& m = spec.mps;
   const Real re_max = l0 * std::max({m.re_number_density, m.re_gradient, m.re_laplacian});
-  neighbors::DomainBox<dim> box{to_vec<dim>(spec.simulation.domain_min), to_vec<dim>(spec.simulation.domain_max)};
   return Context<dim>{std::move(particles),
-                      neighbors::NeighborSearch<dim>(box, re_max),
+                      neighbors::NeighborSearch<dim>(domain_box<dim>(spec), re_max),
                       {},
                       l0,
                       make_radius<dim>(m.re_number_density, l0),

@@ -5,39 +5,26 @@
 #include "ryushi/geometry/body_generator.hpp"
 #include "ryushi/geometry/overlaps.hpp"
 #include "ryushi/geometry/region.hpp"
+#include "ryushi/geometry/shape.hpp"
 #include "ryushi/neighbors/spatial_order.hpp"
 
 namespace ryushi::cases {
 namespace {
 
-template <int dim>
-std::string format_point(const Vec<dim>& x) {
-  std::string s = "(";
-  for (int a = 0; a < dim; ++a) s += fmt::format("{}{:.6g}", a ? ", " : "", x[a]);
-  return s + ")";
-}
-
-template <int dim>
-Vec<dim> to_vec(const io::Point& p) {
-  Vec<dim> v = Vec<dim>::Zero();
-  for (int a = 0; a < dim && a < static_cast<int>(p.size()); ++a) v[a] = p[a];
-  return v;
-}
+using geometry::to_vec;
+using neighbors::format_point;
 
 template <int dim>
 void check_domain(const io::CaseSpec& spec, const ParticleStore<dim>& store) {
-  const Vec<dim> lo = to_vec<dim>(spec.simulation.domain_min);
-  const Vec<dim> hi = to_vec<dim>(spec.simulation.domain_max);
+  const auto box = domain_box<dim>(spec);
   const auto& x = store.template get<field::Position>();
   const auto& body = store.template get<field::Body>();
   for (Index i = 0; i < store.local_count(); ++i) {
-    bool inside = true;
-    for (int a = 0; a < dim; ++a) inside = inside && x[i][a] >= lo[a] && x[i][a] <= hi[a];
-    if (inside) continue;
+    if (box.contains(x[i])) continue;
     const auto& b = spec.bodies[static_cast<std::size_t>(body[i])];
     throw InputError(fmt::format(
-        "{}: body '{}' has a particle at {} outside the domain {} - {} (simulation.domain_min/max)",
-        b.source.where(), b.name, format_point<dim>(x[i]), format_point<dim>(lo), format_point<dim>(hi)));
+        "{}: body '{}' has a particle at {} outside the domain {} (simulation.domain_min/max)",
+        b.source.where(), b.name, format_point<dim>(x[i]), neighbors::format_box(box)));
   }
 }
 
@@ -65,7 +52,7 @@ void apply_initial_conditions(const io::CaseSpec& spec, ParticleStore<dim>& stor
   for (const auto& bc : spec.boundaries) {
     if (bc.type != "initial_velocity") continue;
     const geometry::Region<dim> region(bc.region, ids, tol);
-    const Vec<dim> v = to_vec<dim>(bc.values.at("value"));
+    const Vec<dim> v = to_vec<dim>(bc.values.at("value"), "value");
     auto& velocity = store.template add<field::Velocity>();
     const auto selected = region.select(store);
     if (selected.empty())
@@ -77,23 +64,25 @@ void apply_initial_conditions(const io::CaseSpec& spec, ParticleStore<dim>& stor
 }  // namespace
 
 template <int dim>
+neighbors::DomainBox<dim> domain_box(const io::CaseSpec& spec) {
+  return {to_vec<dim>(spec.simulation.domain_min, "simulation.domain_min"),
+          to_vec<dim>(spec.simulation.domain_max, "simulation.domain_max")};
+}
+
+template <int dim>
 ParticleSetup<dim> build_particles(const io::CaseSpec& spec) {
   ParticleSetup<dim> setup;
-  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
-    const auto& body = spec.bodies[b];
-    auto report = geometry::generate_body<dim>(body, static_cast<int>(b),
-                                               spec.simulation.particle_spacing, setup.particles);
-    if (report.total() == 0)
+  setup.bodies = geometry::generate_bodies<dim>(spec, setup.particles);
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b)
+    if (setup.bodies[b].total() == 0)
       throw InputError(fmt::format("{}: body '{}' generates no particle (shape smaller than its spacing?)",
-                                   body.source.where(), body.name));
-    setup.bodies.push_back(report);
-  }
+                                   spec.bodies[b].source.where(), spec.bodies[b].name));
   check_domain(spec, setup.particles);
   check_overlaps(spec, setup.particles);
   apply_initial_conditions(spec, setup.particles);
 
   const auto& x = setup.particles.template get<field::Position>();
-  neighbors::DomainBox<dim> box{to_vec<dim>(spec.simulation.domain_min), to_vec<dim>(spec.simulation.domain_max)};
+  const auto box = domain_box<dim>(spec);
   const Real cell = spec.simulation.particle_spacing *
                     std::max({spec.mps.re_number_density, spec.mps.re_gradient, spec.mps.re_laplacian});
   const auto order = neighbors::spatial_order<dim>(std::span<const Vec<dim>>(x.data(), x.size()), box, cell);
@@ -101,6 +90,8 @@ ParticleSetup<dim> build_particles(const io::CaseSpec& spec) {
   return setup;
 }
 
+template neighbors::DomainBox<2> domain_box<2>(const io::CaseSpec&);
+template neighbors::DomainBox<3> domain_box<3>(const io::CaseSpec&);
 template ParticleSetup<2> build_particles<2>(const io::CaseSpec&);
 template ParticleSetup<3> build_particles<3>(const io::CaseSpec&);
 

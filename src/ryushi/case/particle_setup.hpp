@@ -6,6 +6,7 @@
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/geometry/particle_batch.hpp"
 #include "ryushi/io/case_spec.hpp"
+#include "ryushi/neighbors/domain_box.hpp"
 
 namespace ryushi::cases {
 
@@ -14,6 +15,10 @@ struct ParticleSetup {
   ParticleStore<dim> particles;
   std::vector<geometry::GenerationReport> bodies;  ///< one per case body, in case order
 };
+
+/// The case's domain box (simulation.domain_min/max).
+template <int dim>
+neighbors::DomainBox<dim> domain_box(const io::CaseSpec& spec);
 
 /// Throws InputError naming the body (and file/line) when bodies overlap (two particles of
 /// different bodies closer than half a spacing), a particle lies outside the domain, or a body

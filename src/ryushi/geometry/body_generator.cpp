@@ -31,8 +31,10 @@ void fill_inside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, con
       return;
     }
     const Real depth = -shape.layer_distance(x);
-    if (depth < wall_depth) out.push_back(x, Kind::wall, l0);
-    else if (depth < dummy_depth) out.push_back(x, Kind::dummy, l0);
+    if (depth < wall_depth)
+      out.push_back(x, Kind::wall, l0);
+    else if (depth < dummy_depth)
+      out.push_back(x, Kind::dummy, l0);
   });
 }
 
@@ -46,7 +48,9 @@ void shell_outside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, c
   std::array<bool, dim> open_min{}, open_max{};
   const auto* cavity = dynamic_cast<const Box<dim>*>(&shape);
   for (const auto& side : body.open_sides) {
-    if (!cavity) throw InputError(fmt::format("open_sides needs a {} shape, not a {}", dim == 2 ? "rectangle" : "box", shape.name()));
+    if (!cavity)
+      throw InputError(
+          fmt::format("open_sides needs a {} shape, not a {}", dim == 2 ? "rectangle" : "box", shape.name()));
     bool known = false;
     for (int a = 0; a < dim; ++a) {
       const std::string axis(1, "xyz"[a]);
@@ -54,8 +58,9 @@ void shell_outside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, c
       if (side == axis + "max") open_max[static_cast<std::size_t>(a)] = known = true;
     }
     if (!known)
-      throw InputError(fmt::format("open_sides: unknown side '{}' (expected {})", side,
-                                   dim == 2 ? "xmin, xmax, ymin, ymax" : "xmin, xmax, ymin, ymax, zmin, zmax"));
+      throw InputError(
+          fmt::format("open_sides: unknown side '{}' (expected {})", side,
+                      dim == 2 ? "xmin, xmax, ymin, ymax" : "xmin, xmax, ymin, ymax, zmin, zmax"));
   }
   BoundingBox<dim> box = shape.bounding_box();
   box.min.array() -= dummy_d;
@@ -66,7 +71,8 @@ void shell_outside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, c
     if (cavity) {
       for (int a = 0; a < dim; ++a) {
         const auto s = static_cast<std::size_t>(a);
-        if ((open_min[s] && x[a] < cavity->min()[a] - tol) || (open_max[s] && x[a] > cavity->max()[a] + tol)) return;
+        if ((open_min[s] && x[a] < cavity->min()[a] - tol) || (open_max[s] && x[a] > cavity->max()[a] + tol))
+          return;
       }
     }
     out.push_back(x, d <= wall_d ? Kind::wall : Kind::dummy, l0);
@@ -80,7 +86,8 @@ Real place_line(const LineSegment<dim>& line, Kind kind, Real l0, ParticleBatch<
   const Real spacing = length / static_cast<Real>(n - 1);
   for (long i = 0; i < n; ++i) {
     const Real t = static_cast<Real>(i) / static_cast<Real>(n - 1);
-    out.push_back(i == n - 1 ? line.end() : Vec<dim>(line.start() + t * (line.end() - line.start())), kind, spacing);
+    out.push_back(i == n - 1 ? line.end() : Vec<dim>(line.start() + t * (line.end() - line.start())), kind,
+                  spacing);
   }
   return spacing;
 }
@@ -97,16 +104,19 @@ ParticleBatch<dim> shape_particles(const Shape<dim>& shape, const io::BodySpec& 
     throw InputError(fmt::format("a {} is unbounded and cannot be the shape of a body", shape.name()));
   Vec<dim> offset = Vec<dim>::Constant(0.5);
   if (!body.lattice_offset.empty()) offset = to_vec<dim>(body.lattice_offset, "lattice_offset");
-  if (body.wall_layers < 0 || body.dummy_layers < 0) throw InputError("wall_layers and dummy_layers must be >= 0");
+  if (body.wall_layers < 0 || body.dummy_layers < 0)
+    throw InputError("wall_layers and dummy_layers must be >= 0");
   if (!body.open_sides.empty() && body.placement != io::Placement::outside)
     throw InputError("open_sides is only meaningful with placement 'outside'");
   if (body.placement == io::Placement::inside) {
     fill_inside(shape, body, l0, offset, out);
   } else {
     if (body.kind != Kind::wall)
-      throw InputError(fmt::format("placement 'outside' makes wall and dummy layers; the body kind must be wall, not {}",
-                                   to_string(body.kind)));
-    if (body.wall_layers + body.dummy_layers < 1) throw InputError("placement 'outside' needs at least one layer");
+      throw InputError(
+          fmt::format("placement 'outside' makes wall and dummy layers; the body kind must be wall, not {}",
+                      to_string(body.kind)));
+    if (body.wall_layers + body.dummy_layers < 1)
+      throw InputError("placement 'outside' needs at least one layer");
     shell_outside(shape, body, l0, offset, out);
   }
   return out;
@@ -117,7 +127,9 @@ ParticleBatch<dim> shape_particles(const Shape<dim>& shape, const io::BodySpec& 
 template <int dim>
 ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing) {
   const std::string where = fmt::format("{}: body '{}'", body.source.where(), body.name);
-  const auto fail = [&](std::string_view message) { throw InputError(fmt::format("{}: {}", where, message)); };
+  const auto fail = [&](std::string_view message) {
+    throw InputError(fmt::format("{}: {}", where, message));
+  };
   const Real l0 = body.spacing > 0 ? body.spacing : default_spacing;
   if (!std::isfinite(l0) || !(l0 > 0)) fail("particle spacing must be > 0");
   if (body.shape && !body.csv_file.empty()) fail("give either a shape or a csv_file, not both");
@@ -142,7 +154,8 @@ ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing
 }
 
 template <int dim>
-GenerationReport generate_body(const io::BodySpec& body, int body_id, Real default_spacing, ParticleStore<dim>& store) {
+GenerationReport generate_body(const io::BodySpec& body, int body_id, Real default_spacing,
+                               ParticleStore<dim>& store) {
   ParticleBatch<dim> batch = body_particles<dim>(body, default_spacing);
   std::optional<Vec<dim>> velocity;
   if (!body.initial_velocity.empty()) {
@@ -162,7 +175,8 @@ template <int dim>
 std::vector<GenerationReport> generate_bodies(const io::CaseSpec& spec, ParticleStore<dim>& store) {
   std::vector<GenerationReport> reports;
   for (std::size_t i = 0; i < spec.bodies.size(); ++i)
-    reports.push_back(generate_body<dim>(spec.bodies[i], static_cast<int>(i), spec.simulation.particle_spacing, store));
+    reports.push_back(
+        generate_body<dim>(spec.bodies[i], static_cast<int>(i), spec.simulation.particle_spacing, store));
   return reports;
 }
 

@@ -32,7 +32,8 @@ namespace ryushi::geometry {
 /// simulation.particle_spacing, used when body.spacing is 0. Throws InputError starting with
 /// body.source.where() on an invalid body (and leaves the store unchanged).
 template <int dim>
-GenerationReport generate_body(const io::BodySpec& body, int body_id, Real default_spacing, ParticleStore<dim>& store);
+GenerationReport generate_body(const io::BodySpec& body, int body_id, Real default_spacing,
+                               ParticleStore<dim>& store);
 
 /// Every body of the case in order (body id = index in spec.bodies), at
 /// simulation.particle_spacing by default; one report per body.

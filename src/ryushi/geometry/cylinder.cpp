@@ -29,7 +29,8 @@ std::pair<Real, Real> Cylinder::meridian_distances(const Vec<3>& x) const {
   const Vec<3> rel = x - center_;
   const Real t = rel.dot(axis_);
   const Real r = (rel - t * axis_).norm();
-  const Real d_r = inner_ > 0 ? std::abs(r - 0.5 * (radius_ + inner_)) - 0.5 * (radius_ - inner_) : r - radius_;
+  const Real d_r =
+      inner_ > 0 ? std::abs(r - 0.5 * (radius_ + inner_)) - 0.5 * (radius_ - inner_) : r - radius_;
   const Real d_a = std::abs(t - 0.5 * height_) - 0.5 * height_;
   return {d_r, d_a};
 }

@@ -42,8 +42,8 @@ struct GenerationReport {
 /// Append `batch` as local particles of body `body_id`. Always writes field::Spacing (added to
 /// the store if absent); writes field::Velocity = `velocity` when given (added if absent).
 template <int dim>
-GenerationReport append_batch(const ParticleBatch<dim>& batch, int body_id, const std::optional<Vec<dim>>& velocity,
-                              ParticleStore<dim>& store) {
+GenerationReport append_batch(const ParticleBatch<dim>& batch, int body_id,
+                              const std::optional<Vec<dim>>& velocity, ParticleStore<dim>& store) {
   GenerationReport report;
   report.first = store.local_count();
   if (store.halo_count() != 0) throw Error("geometry: cannot add particles while the store has a halo");

@@ -40,7 +40,8 @@ class CsvReader {
  public:
   explicit CsvReader(std::string path) : path_(std::move(path)) {}
   [[noreturn]] void fail(std::string_view message) const {
-    throw InputError(line_ > 0 ? fmt::format("{}:{}: {}", path_, line_, message) : fmt::format("{}: {}", path_, message));
+    throw InputError(line_ > 0 ? fmt::format("{}:{}: {}", path_, line_, message)
+                               : fmt::format("{}: {}", path_, message));
   }
   void set_line(int line) { line_ = line; }
   const std::string& path() const { return path_; }
@@ -53,21 +54,29 @@ class CsvReader {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string_view name = cells[i];
       int* slot = nullptr;
-      if (name == "x") slot = &c.x[0];
-      else if (name == "y") slot = &c.x[1];
+      if (name == "x")
+        slot = &c.x[0];
+      else if (name == "y")
+        slot = &c.x[1];
       else if (name == "z") {
         if (dim == 2) fail("column 'z' in a 2D case (wrong dimension)");
         slot = &c.x[2];
-      } else if (name == "kind") slot = &c.kind;
-      else if (name == "body") slot = &c.body;
-      else if (name == "spacing") slot = &c.spacing;
-      else fail(fmt::format("unknown column '{}' (expected x, y{}, kind, body, spacing)", name, dim == 3 ? ", z" : ""));
+      } else if (name == "kind")
+        slot = &c.kind;
+      else if (name == "body")
+        slot = &c.body;
+      else if (name == "spacing")
+        slot = &c.spacing;
+      else
+        fail(fmt::format("unknown column '{}' (expected x, y{}, kind, body, spacing)", name,
+                         dim == 3 ? ", z" : ""));
       if (*slot >= 0) fail(fmt::format("column '{}' appears twice", name));
       *slot = static_cast<int>(i);
     }
     for (int a = 0; a < dim; ++a)
       if (c.x[static_cast<std::size_t>(a)] < 0)
-        fail(fmt::format("missing column '{}' (a {}D case needs x, y{})", "xyz"[a], dim, dim == 3 ? ", z" : ""));
+        fail(fmt::format("missing column '{}' (a {}D case needs x, y{})", "xyz"[a], dim,
+                         dim == 3 ? ", z" : ""));
     if (c.kind < 0) fail("missing column 'kind'");
     return c;
   }
@@ -115,7 +124,9 @@ ParticleBatch<dim> read_particle_csv(const std::string& path, Real default_spaci
                            std::string_view("xyz" + a, 1));
     const std::string_view kind_name = cells[static_cast<std::size_t>(columns->kind)];
     const auto kind = kind_from_string(kind_name);
-    if (!kind) reader.fail(fmt::format("unknown kind '{}' (expected fluid, wall, dummy, solid, thin_wall)", kind_name));
+    if (!kind)
+      reader.fail(
+          fmt::format("unknown kind '{}' (expected fluid, wall, dummy, solid, thin_wall)", kind_name));
     if (columns->body >= 0) {
       const std::string_view b = cells[static_cast<std::size_t>(columns->body)];
       long id = 0;

@@ -88,7 +88,8 @@ bool Polygon::crossing_inside(const Vec<2>& x) const {
 Real Polygon::signed_distance(const Vec<2>& x) const {
   Real d = std::numeric_limits<Real>::infinity();
   const std::size_t n = vertices_.size();
-  for (std::size_t i = 0; i < n; ++i) d = std::min(d, segment_distance<2>(x, vertices_[i], vertices_[(i + 1) % n]));
+  for (std::size_t i = 0; i < n; ++i)
+    d = std::min(d, segment_distance<2>(x, vertices_[i], vertices_[(i + 1) % n]));
   return crossing_inside(x) ? -d : d;
 }
 

@@ -24,8 +24,8 @@ Region<dim>::Region(const io::RegionSpec& spec, const std::map<std::string, int>
     if (it == body_ids.end()) {
       std::string known;
       for (const auto& [n, id] : body_ids) known += (known.empty() ? "" : ", ") + n;
-      throw InputError(fmt::format("{}: region names body '{}', which does not exist (bodies: {})", spec.source.where(),
-                                   name, known.empty() ? "none" : known));
+      throw InputError(fmt::format("{}: region names body '{}', which does not exist (bodies: {})",
+                                   spec.source.where(), name, known.empty() ? "none" : known));
     }
     bodies_.push_back(it->second);
   }

@@ -16,7 +16,8 @@ namespace ryushi::geometry {
 template <int dim>
 Vec<dim> to_vec(const io::Point& p, std::string_view what) {
   if (static_cast<int>(p.size()) != dim)
-    throw InputError(fmt::format("{} has {} components, expected {} in a {}D case", what, p.size(), dim, dim));
+    throw InputError(
+        fmt::format("{} has {} components, expected {} in a {}D case", what, p.size(), dim, dim));
   Vec<dim> v;
   for (int a = 0; a < dim; ++a) v[a] = p[static_cast<std::size_t>(a)];
   return v;

@@ -4,24 +4,9 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/atomic_file.hpp"
+#include "ryushi/io/xml_escape.hpp"
 
 namespace ryushi::io {
-namespace {
-std::string xml_attribute(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-}  // namespace
-
 PvdCollection::PvdCollection(std::filesystem::path pvd_file) : path_(std::move(pvd_file)) { write(); }
 
 void PvdCollection::add(double time, const std::filesystem::path& vtu_relative) {
@@ -43,7 +28,7 @@ void PvdCollection::write() const {
       "  <Collection>\n";
   for (const Entry& e : entries_)
     xml += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time,
-                       xml_attribute(e.file));
+                       xml_escape(e.file));
   xml += "  </Collection>\n</VTKFile>\n";
   write_text_atomically(path_, xml);
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ryushi/io/atomic_file.hpp"
+#include "ryushi/io/xml_escape.hpp"
 
 namespace ryushi::io {
 namespace {
@@ -24,20 +25,6 @@ std::size_t scalar_size(ScalarType t) {
   return 0;
 }
 
-std::string xml_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 /// One array of the appended block: either a view of the store's memory or an owned buffer
 /// (3-component padding of 2D vectors, the cell arrays).

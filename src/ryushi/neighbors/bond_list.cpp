@@ -1,10 +1,10 @@
 #include "ryushi/neighbors/bond_list.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numeric>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/neighbors/neighbor_search.hpp"
@@ -81,7 +81,8 @@ template <int dim>
 void BondList<dim>::permute(std::span<const Index> order) {
   const Index n = particle_count();
   if (static_cast<Index>(order.size()) != n)
-    throw DomainError(fmt::format("bond list: permutation of {} particles for a list of {}", order.size(), n));
+    throw DomainError(
+        fmt::format("bond list: permutation of {} particles for a list of {}", order.size(), n));
   const std::vector<Index> new_index = inverse_permutation(order);
   for (auto& p : ends_) {
     p = {new_index[static_cast<std::size_t>(p[0])], new_index[static_cast<std::size_t>(p[1])]};
@@ -90,8 +91,9 @@ void BondList<dim>::permute(std::span<const Index> order) {
   // Renumber the bonds in the new (i, j) order; every bond field follows its bond.
   std::vector<Index> bond_order(ends_.size());
   std::iota(bond_order.begin(), bond_order.end(), Index{0});
-  std::sort(bond_order.begin(), bond_order.end(),
-            [&](Index a, Index b) { return ends_[static_cast<std::size_t>(a)] < ends_[static_cast<std::size_t>(b)]; });
+  std::sort(bond_order.begin(), bond_order.end(), [&](Index a, Index b) {
+    return ends_[static_cast<std::size_t>(a)] < ends_[static_cast<std::size_t>(b)];
+  });
   std::vector<Pair> sorted(ends_.size());
   for (std::size_t b = 0; b < ends_.size(); ++b) sorted[b] = ends_[static_cast<std::size_t>(bond_order[b])];
   ends_.swap(sorted);

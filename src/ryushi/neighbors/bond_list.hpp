@@ -77,7 +77,9 @@ class BondList {
   }
 
   template <class Tag>
-  bool has() const { return find(typeid(Tag)) != nullptr; }
+  bool has() const {
+    return find(typeid(Tag)) != nullptr;
+  }
   /// Add a bond field (zero-initialised) if absent; return its values.
   template <class Tag>
   std::vector<value_t<Tag>>& add() {
@@ -90,7 +92,9 @@ class BondList {
   }
   /// The values of a bond field; throws Error naming the field if it was never added.
   template <class Tag>
-  std::vector<value_t<Tag>>& get() { return typed<Tag>(require(typeid(Tag), Tag::label)).values; }
+  std::vector<value_t<Tag>>& get() {
+    return typed<Tag>(require(typeid(Tag), Tag::label)).values;
+  }
   template <class Tag>
   const std::vector<value_t<Tag>>& get() const {
     return typed<Tag>(const_cast<BondList*>(this)->require(typeid(Tag), Tag::label)).values;
@@ -115,10 +119,10 @@ class BondList {
     return static_cast<detail::TypedFieldArray<Tag, value_t<Tag>>&>(f);
   }
 
-  std::vector<Pair> ends_;        ///< bond -> (i, j), i < j, sorted
-  std::vector<Index> offsets_;    ///< particle -> first CSR entry (particles + 1)
-  std::vector<Index> partner_;    ///< CSR entry -> the other particle
-  std::vector<Index> bond_;       ///< CSR entry -> bond id
+  std::vector<Pair> ends_;      ///< bond -> (i, j), i < j, sorted
+  std::vector<Index> offsets_;  ///< particle -> first CSR entry (particles + 1)
+  std::vector<Index> partner_;  ///< CSR entry -> the other particle
+  std::vector<Index> bond_;     ///< CSR entry -> bond id
   std::vector<std::unique_ptr<FieldArray>> fields_;
 };
 

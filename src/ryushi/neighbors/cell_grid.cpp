@@ -1,9 +1,9 @@
 #include "ryushi/neighbors/cell_grid.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numeric>
-
-#include <fmt/format.h>
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
@@ -13,7 +13,8 @@ namespace ryushi::neighbors {
 template <int dim>
 CellGrid<dim>::CellGrid(const DomainBox<dim>& box, Real cell_size, std::int64_t max_cells) : box_(box) {
   if (!(cell_size > 0) || !std::isfinite(cell_size))
-    throw InputError(fmt::format("neighbour search: cell size / radius {} must be positive and finite", cell_size));
+    throw InputError(
+        fmt::format("neighbour search: cell size / radius {} must be positive and finite", cell_size));
   for (int k = 0; k < dim; ++k)
     if (!std::isfinite(box.min[k]) || !std::isfinite(box.max[k]) || !(box.max[k] >= box.min[k]))
       throw DomainError("neighbour search: the domain " + format_box(box) + " is not a finite box");
@@ -68,7 +69,8 @@ CellGrid<dim>::CellGrid(const DomainBox<dim>& box, Real cell_size, std::int64_t 
     key.swap(next_key);
   }
   id_of_linear_.resize(order.size());
-  for (std::size_t r = 0; r < order.size(); ++r) id_of_linear_[static_cast<std::size_t>(order[r])] = static_cast<Index>(r);
+  for (std::size_t r = 0; r < order.size(); ++r)
+    id_of_linear_[static_cast<std::size_t>(order[r])] = static_cast<Index>(r);
 }
 
 template <int dim>

@@ -4,9 +4,9 @@
 //
 // A position x is inside when min_k <= x_k <= max_k for every component k (closed box). A NaN
 // component compares false, so a NaN position is never inside.
-#include <string>
-
 #include <fmt/format.h>
+
+#include <string>
 
 #include "ryushi/core/types.hpp"
 

@@ -1,19 +1,19 @@
 #include "ryushi/neighbors/neighbor_search.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
 
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-
-#include <fmt/format.h>
-
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/neighbors/distance_scan.hpp"
 
 namespace ryushi::neighbors {
+
+using detail::Cell;
+using detail::Gap2;
 
 namespace {
 
@@ -36,6 +36,8 @@ inline void reserve_entries(std::vector<Index>& buf, std::size_t n) {
   if (buf.size() < n) buf.resize(std::max(n, 2 * buf.size()));
 }
 
+constexpr std::size_t padding = 4;
+
 }  // namespace
 
 template <int dim>
@@ -45,8 +47,8 @@ NeighborSearch<dim>::NeighborSearch(DomainBox<dim> box, Real radius, OutsidePoli
 template <int dim>
 void NeighborSearch<dim>::build(std::span<const Vec<dim>> x, Index n_local, NeighborList& out) {
   if (n_local < 0 || static_cast<std::size_t>(n_local) > x.size())
-    throw DomainError(fmt::format("neighbour search: {} local particles but only {} positions",
-                                  n_local, x.size()));
+    throw DomainError(
+        fmt::format("neighbour search: {} local particles but only {} positions", n_local, x.size()));
   if (x.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
     throw DomainError(fmt::format("neighbour search: {} positions exceed the index range", x.size()));
   bin(x);
@@ -60,9 +62,7 @@ void NeighborSearch<dim>::bin(std::span<const Vec<dim>> x) {
   cell_of_.resize(static_cast<std::size_t>(n));
   const CellGrid<dim>& grid = grid_;
   Index* cell_of = cell_of_.data();
-  parallel_for(n, [&](Index i) {
-    cell_of[i] = grid.box().contains(x[i]) ? grid.id(x[i]) : Index{-1};
-  });
+  parallel_for(n, [&](Index i) { cell_of[i] = grid.box().contains(x[i]) ? grid.id(x[i]) : Index{-1}; });
 
   const Index outside = parallel_sum(n, Index{0}, [&](Index i) { return Index{cell_of[i] < 0}; });
   excluded_.clear();
@@ -70,21 +70,48 @@ void NeighborSearch<dim>::bin(std::span<const Vec<dim>> x) {
     for (Index i = 0; i < n; ++i) {
       if (cell_of[i] >= 0) continue;
       if (policy_ == OutsidePolicy::error)
-        throw DomainError(fmt::format("particle {} at {} left the domain {}", i,
-                                      format_point<dim>(x[i]), format_box(grid_.box())));
+        throw DomainError(fmt::format("particle {} at {} left the domain {}", i, format_point<dim>(x[i]),
+                                      format_box(grid_.box())));
       excluded_.push_back(i);
     }
   }
 
   const Index cells = grid_.count();
-  cell_start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-  for (Index i = 0; i < n; ++i)
-    if (cell_of[i] >= 0) ++cell_start_[static_cast<std::size_t>(cell_of[i]) + 1];
-  for (Index c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
-
   const Index m = n - outside;
+  // Padding: the vector scan reads up to 3 entries past a range.
+  for (int k = 0; k < dim; ++k) {
+    sorted_x_[k].resize(static_cast<std::size_t>(m) + padding);
+    std::fill(sorted_x_[k].begin() + m, sorted_x_[k].end(), std::numeric_limits<Real>::quiet_NaN());
+  }
+  std::array<Real*, dim> sx;
+  for (int k = 0; k < dim; ++k) sx[k] = sorted_x_[k].data();
+  cell_start_.resize(static_cast<std::size_t>(cells) + 1);
+  Index* start = cell_start_.data();
+
+  // Fast path: particles already in cell order (spatial_order over this grid). The sorted
+  // arrays are the particles themselves; each cell's start is where its run begins.
+  identity_ = outside == 0 && parallel_sum(n > 0 ? n - 1 : 0, Index{0},
+                                           [&](Index i) { return Index{cell_of[i + 1] < cell_of[i]}; }) == 0;
+  if (identity_) {
+    parallel_for(n + 1, [&](Index i) {
+      const Index before = i > 0 ? cell_of[i - 1] : Index{-1};
+      const Index here = i < n ? cell_of[i] : cells;
+      for (Index c = before + 1; c <= here; ++c) start[c] = i;
+    });
+    parallel_for(n, [&](Index i) {
+      for (int k = 0; k < dim; ++k) sx[k][i] = x[i][k];
+    });
+    return;  // sorted_id_ and sorted_pos_ are not used on this path
+  }
+
+  // General path: stable counting sort by cell.
+  std::fill(cell_start_.begin(), cell_start_.end(), 0);
+  for (Index i = 0; i < n; ++i)
+    if (cell_of[i] >= 0) ++start[cell_of[i] + 1];
+  for (Index c = 0; c < cells; ++c) start[c + 1] += start[c];
+  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   sorted_id_.resize(static_cast<std::size_t>(m));
+  sorted_id_.resize(static_cast<std::size_t>(m) + padding, 0);
   sorted_pos_.resize(static_cast<std::size_t>(n));
   for (Index i = 0; i < n; ++i) {
     const Index c = cell_of[i];
@@ -92,22 +119,18 @@ void NeighborSearch<dim>::bin(std::span<const Vec<dim>> x) {
     sorted_pos_[i] = s;
     if (s >= 0) sorted_id_[static_cast<std::size_t>(s)] = i;
   }
-
-  for (int k = 0; k < dim; ++k) sorted_x_[k].resize(static_cast<std::size_t>(m));
   const Index* id = sorted_id_.data();
-  std::array<Real*, dim> sx;
-  for (int k = 0; k < dim; ++k) sx[k] = sorted_x_[k].data();
   parallel_for(m, [&](Index s) {
     const Vec<dim>& p = x[id[s]];
     for (int k = 0; k < dim; ++k) sx[k][s] = p[k];
   });
-  identity_ = parallel_sum(m, Index{0}, [&](Index s) { return Index{id[s] != s}; }) == 0;
 }
 
 // The non-empty cells of c and around it, ordered by their place in the sorted arrays; each
 // knows its offset from c (digit k of `offset`, base 3, is o_k + 1).
 template <int dim>
-int NeighborSearch<dim>::stencil(const typename CellGrid<dim>::Coords& c, StencilCell* cells) const {
+int NeighborSearch<dim>::stencil(const typename CellGrid<dim>::Coords& c, void* out) const {
+  auto* cells = static_cast<Cell*>(out);
   constexpr int stencil_size = dim == 2 ? 9 : 27;
   const Index* start = cell_start_.data();
   int m = 0;
@@ -123,7 +146,7 @@ int NeighborSearch<dim>::stencil(const typename CellGrid<dim>::Coords& c, Stenci
     if (!inside) continue;
     const Index id = grid_.id(q);
     if (start[id] == start[id + 1]) continue;
-    const StencilCell cell{start[id], start[id + 1], o};
+    const Cell cell{start[id], start[id + 1], o};
     int p = m++;
     while (p > 0 && cells[p - 1].begin > cell.begin) {
       cells[p] = cells[p - 1];
@@ -135,61 +158,11 @@ int NeighborSearch<dim>::stencil(const typename CellGrid<dim>::Coords& c, Stenci
 }
 
 namespace {
-
-/// Append to out[k..] the particle of every sorted entry s in [b, e) with
-/// (x_s - xi).squaredNorm() < r2. The distance is summed in the same order as Eigen's
-/// squaredNorm, ((d0 d0 + d1 d1) + d2 d2), two entries at a time with SSE2 where available
-/// (IEEE double arithmetic either way, so the same pairs are accepted).
-template <int dim, bool identity>
-inline std::size_t scan(const std::array<const Real*, dim>& sx, const Index* id, Index b, Index e,
-                        const Vec<dim>& xi, Real r2, Index* out, std::size_t k) {
-  Index s = b;
-#ifdef __SSE2__
-  {
-    const __m128d r2v = _mm_set1_pd(r2);
-    const __m128d x0 = _mm_set1_pd(xi[0]);
-    const __m128d x1 = _mm_set1_pd(xi[1]);
-    const __m128d x2 = _mm_set1_pd(xi[dim - 1]);
-    for (; s + 2 <= e; s += 2) {
-      const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(sx[0] + s), x0);
-      const __m128d d1 = _mm_sub_pd(_mm_loadu_pd(sx[1] + s), x1);
-      __m128d d2 = _mm_add_pd(_mm_mul_pd(d0, d0), _mm_mul_pd(d1, d1));
-      if constexpr (dim == 3) {
-        const __m128d dz = _mm_sub_pd(_mm_loadu_pd(sx[2] + s), x2);
-        d2 = _mm_add_pd(d2, _mm_mul_pd(dz, dz));
-      }
-      const int mask = _mm_movemask_pd(_mm_cmplt_pd(d2, r2v));
-      out[k] = identity ? s : id[s];
-      k += static_cast<std::size_t>(mask & 1);
-      out[k] = identity ? s + 1 : id[s + 1];
-      k += static_cast<std::size_t>(mask >> 1);
-    }
-  }
+#ifdef RYUSHI_NEIGHBORS_AVX2
+bool avx2_scan = __builtin_cpu_supports("avx2");
+#else
+bool avx2_scan = false;
 #endif
-  for (; s < e; ++s) {
-    Real d2 = 0;
-    if constexpr (dim == 2) {
-      const Real d0 = sx[0][s] - xi[0], d1 = sx[1][s] - xi[1];
-      d2 = d0 * d0 + d1 * d1;
-    } else {
-      const Real d0 = sx[0][s] - xi[0], d1 = sx[1][s] - xi[1], dz = sx[2][s] - xi[2];
-      d2 = d0 * d0 + d1 * d1 + dz * dz;
-    }
-    out[k] = identity ? s : id[s];
-    k += static_cast<std::size_t>(d2 < r2);
-  }
-  return k;
-}
-
-/// scan over [b, e) without the sorted entry `self` (the particle itself).
-template <int dim, bool identity>
-inline std::size_t scan_without(const std::array<const Real*, dim>& sx, const Index* id, Index b, Index e,
-                                Index self, const Vec<dim>& xi, Real r2, Index* out, std::size_t k) {
-  if (self < b || self >= e) return scan<dim, identity>(sx, id, b, e, xi, r2, out, k);
-  k = scan<dim, identity>(sx, id, b, self, xi, r2, out, k);
-  return scan<dim, identity>(sx, id, self + 1, e, xi, r2, out, k);
-}
-
 }  // namespace
 
 // Each chunk of local particles scans, for each particle, the stencil cells of its cell
@@ -201,7 +174,8 @@ inline std::size_t scan_without(const std::array<const Real*, dim>& sx, const In
 template <int dim>
 void NeighborSearch<dim>::query(std::span<const Vec<dim>> x, Index n_local, NeighborList& out) {
   const int max_chunks = std::max(1, num_threads());
-  if (static_cast<int>(chunk_buffer_.size()) < max_chunks) chunk_buffer_.resize(static_cast<std::size_t>(max_chunks));
+  if (static_cast<int>(chunk_buffer_.size()) < max_chunks)
+    chunk_buffer_.resize(static_cast<std::size_t>(max_chunks));
   chunk_begin_.assign(static_cast<std::size_t>(max_chunks), 0);
   chunk_end_.assign(static_cast<std::size_t>(max_chunks), 0);
   out.offsets.resize(static_cast<std::size_t>(n_local) + 1);
@@ -220,12 +194,14 @@ void NeighborSearch<dim>::query(std::span<const Vec<dim>> x, Index n_local, Neig
   std::array<const Real*, dim> sx;
   for (int k = 0; k < dim; ++k) sx[k] = sorted_x_[k].data();
   const bool identity = identity_;
+  const bool avx2 = avx2_scan;
 
   const int chunks = parallel_chunks(n_local, [&](Index b, Index e, int chunk) {
-    std::vector<Index>& buffer = chunk_buffer_[static_cast<std::size_t>(chunk)];
+    // The first chunk writes straight into the output; the others are copied after it.
+    std::vector<Index>& buffer = chunk == 0 ? out.indices : chunk_buffer_[static_cast<std::size_t>(chunk)];
     chunk_begin_[static_cast<std::size_t>(chunk)] = b;
     chunk_end_[static_cast<std::size_t>(chunk)] = e;
-    std::array<StencilCell, dim == 2 ? 9 : 27> cells;
+    std::array<Cell, dim == 2 ? 9 : 27> cells;
     int n_cells = 0;
     std::size_t candidates = 0;
     Index cached = -1;
@@ -241,55 +217,50 @@ void NeighborSearch<dim>::query(std::span<const Vec<dim>> x, Index n_local, Neig
       if (ci != cached) {
         n_cells = stencil(c, cells.data());
         candidates = 0;
-        for (int p = 0; p < n_cells; ++p) candidates += static_cast<std::size_t>(cells[p].end - cells[p].begin);
+        for (int p = 0; p < n_cells; ++p)
+          candidates += static_cast<std::size_t>(cells[p].end - cells[p].begin);
         cached = ci;
       }
-      // Squared distance from xi to the cells at offset -1, 0, +1 along each axis.
-      std::array<std::array<Real, 3>, dim> gap2;
+      Gap2<dim> gap2;
       for (int a = 0; a < dim; ++a) {
         const Real f = grid_.fraction(xi, a, c[a]);
         gap2[a] = {(f * h[a]) * (f * h[a]), Real{0}, ((1 - f) * h[a]) * ((1 - f) * h[a])};
       }
-      reserve_entries(buffer, k + candidates);
+      reserve_entries(buffer, k + candidates + 4);
       Index* o = buffer.data();
       const std::size_t first = k;
-      const Index self = sorted_pos[i];
-      auto flush = [&](Index rb, Index re) {
-        k = identity ? scan_without<dim, true>(sx, id, rb, re, self, xi, r2, o, k)
-                     : scan_without<dim, false>(sx, id, rb, re, self, xi, r2, o, k);
-      };
-      Index rb = 0, re = 0;
-      for (int p = 0; p < n_cells; ++p) {
-        const int off = cells[p].offset;
-        Real d2 = gap2[0][off % 3] + gap2[1][(off / 3) % 3];
-        if constexpr (dim == 3) d2 += gap2[2][off / 9];
-        if (d2 > prune2) continue;
-        if (cells[p].begin == re) {
-          re = cells[p].end;
-        } else {
-          if (re > rb) flush(rb, re);
-          rb = cells[p].begin;
-          re = cells[p].end;
-        }
-      }
-      if (re > rb) flush(rb, re);
+      const Index self = identity ? i : sorted_pos[i];
+#ifdef RYUSHI_NEIGHBORS_AVX2
+      if (avx2)
+        k = identity ? detail::collect_avx2<dim, true>(cells.data(), n_cells, gap2, prune2, sx, id, self, xi,
+                                                       r2, o, k)
+                     : detail::collect_avx2<dim, false>(cells.data(), n_cells, gap2, prune2, sx, id, self, xi,
+                                                        r2, o, k);
+      else
+#endif
+        k = identity
+                ? detail::collect<dim, true>(cells.data(), n_cells, gap2, prune2, sx, id, self, xi, r2, o, k)
+                : detail::collect<dim, false>(cells.data(), n_cells, gap2, prune2, sx, id, self, xi, r2, o,
+                                              k);
       if (!identity) insertion_sort(o + first, static_cast<Index>(k - first));
       offsets[i] = static_cast<Index>(k);
     }
   });
 
   // Concatenate the chunk buffers in chunk order.
-  std::vector<std::size_t> base(static_cast<std::size_t>(chunks) + 1, 0);
+  std::vector<std::size_t>& base = chunk_base_;
+  base.assign(static_cast<std::size_t>(chunks) + 1, 0);
   for (int c = 0; c < chunks; ++c) {
     const Index e = chunk_end_[static_cast<std::size_t>(c)];
     const Index b = chunk_begin_[static_cast<std::size_t>(c)];
     base[c + 1] = base[c] + (e > b ? static_cast<std::size_t>(offsets[e - 1]) : 0);
   }
   if (base[chunks] > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
-    throw DomainError(fmt::format("neighbour search: {} neighbour entries exceed the index range",
-                                  base[chunks]));
+    throw DomainError(
+        fmt::format("neighbour search: {} neighbour entries exceed the index range", base[chunks]));
   out.indices.resize(base[chunks]);
   parallel_for(chunks, [&](int c) {
+    if (c == 0) return;
     const Index b = chunk_begin_[static_cast<std::size_t>(c)];
     const Index e = chunk_end_[static_cast<std::size_t>(c)];
     const Index shift = static_cast<Index>(base[c]);
@@ -300,6 +271,17 @@ void NeighborSearch<dim>::query(std::span<const Vec<dim>> x, Index n_local, Neig
                   len * sizeof(Index));
   });
 }
+
+namespace detail {
+void set_avx2_scan(bool enabled) {
+#ifdef RYUSHI_NEIGHBORS_AVX2
+  avx2_scan = enabled && __builtin_cpu_supports("avx2");
+#else
+  (void)enabled;
+#endif
+}
+bool avx2_scan_enabled() { return avx2_scan; }
+}  // namespace detail
 
 template class NeighborSearch<2>;
 template class NeighborSearch<3>;

@@ -19,7 +19,8 @@ std::vector<Index> spatial_order(std::span<const Vec<dim>> x, const CellGrid<dim
   for (const Index c : cell) ++start[static_cast<std::size_t>(c) + 1];
   for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
   std::vector<Index> order(static_cast<std::size_t>(n));
-  for (Index i = 0; i < n; ++i) order[static_cast<std::size_t>(start[static_cast<std::size_t>(cell[i])]++)] = i;
+  for (Index i = 0; i < n; ++i)
+    order[static_cast<std::size_t>(start[static_cast<std::size_t>(cell[i])]++)] = i;
   return order;
 }
 
@@ -29,7 +30,8 @@ std::vector<Index> inverse_permutation(std::span<const Index> order) {
   for (std::size_t k = 0; k < n; ++k) {
     const Index p = order[k];
     if (p < 0 || static_cast<std::size_t>(p) >= n || inverse[static_cast<std::size_t>(p)] >= 0)
-      throw DomainError(fmt::format("reordering: entry {} ({}) makes the order no permutation of [0, {})", k, p, n));
+      throw DomainError(
+          fmt::format("reordering: entry {} ({}) makes the order no permutation of [0, {})", k, p, n));
     inverse[static_cast<std::size_t>(p)] = static_cast<Index>(k);
   }
   return inverse;

@@ -110,15 +110,16 @@ TEST(BodyGenerator, CylinderAndTube) {
   // Axis z: the count is the disc count times the number of layers.
   for (Real inner : {0.0, 0.2}) {
     ParticleStore<3> s;
-    const auto r = generate_body<3>(body("pipe", Kind::solid, io::CylinderShape{{0, 0, 0}, {0, 0, 1}, 0.5, 0.3, inner}),
-                                    0, 0.05, s);
+    const auto r = generate_body<3>(
+        body("pipe", Kind::solid, io::CylinderShape{{0, 0, 0}, {0, 0, 1}, 0.5, 0.3, inner}), 0, 0.05, s);
     EXPECT_EQ(r.total(), disc_count(std::lround(2 * inner / 0.05), 20) * 6);
   }
   // A tilted tube against a brute-force test of every lattice point of a larger box.
   const Vec<3> c(0.1, 0.2, -0.1), a = Vec<3>(1, 2, 2) / 3.0;
   ParticleStore<3> s;
-  generate_body<3>(body("pipe", Kind::solid, io::CylinderShape{{c[0], c[1], c[2]}, {2, 4, 4}, 0.4, 0.6, 0.25}), 0,
-                   0.05, s);
+  generate_body<3>(
+      body("pipe", Kind::solid, io::CylinderShape{{c[0], c[1], c[2]}, {2, 4, 4}, 0.4, 0.6, 0.25}), 0, 0.05,
+      s);
   std::set<std::array<long, 3>> expected;
   for (long i = -40; i <= 40; ++i)
     for (long j = -40; j <= 40; ++j)
@@ -249,7 +250,10 @@ TEST(BodyGenerator, LineRowFitsTheSegment) {
   }
   EXPECT_EQ(x[3], Vec<2>(0, 1));  // the end point exactly
   ParticleStore<3> s3;
-  EXPECT_EQ(generate_body<3>(body("rod", Kind::thin_wall, io::LineShape{{0, 0, 0}, {0.3, 0.4, 0}}), 0, 0.1, s3).total(), 6);
+  EXPECT_EQ(
+      generate_body<3>(body("rod", Kind::thin_wall, io::LineShape{{0, 0, 0}, {0.3, 0.4, 0}}), 0, 0.1, s3)
+          .total(),
+      6);
 }
 
 TEST(BodyGenerator, InvalidBodiesNameTheBody) {

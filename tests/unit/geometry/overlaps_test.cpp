@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include "unit/geometry/test_support.hpp"
 #include "ryushi/geometry/body_generator.hpp"
+#include "unit/geometry/test_support.hpp"
 
 namespace ryushi::geometry {
 namespace {

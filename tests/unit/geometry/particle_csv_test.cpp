@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "unit/geometry/test_support.hpp"
 #include "ryushi/geometry/body_generator.hpp"
+#include "unit/geometry/test_support.hpp"
 
 namespace ryushi::geometry {
 namespace {
@@ -57,10 +57,12 @@ TEST(ParticleCsv, RoundTripThroughACsvBody) {
 }
 
 TEST(ParticleCsv, ThreeDimensionsAnyColumnOrderDefaultSpacing) {
-  const auto path = write_file("3d.csv", "# exported by hand\n\nkind, z, y, x\nfluid, 3, 2, 1\r\n+1e-1,0,0,\n");
+  const auto path =
+      write_file("3d.csv", "# exported by hand\n\nkind, z, y, x\nfluid, 3, 2, 1\r\n+1e-1,0,0,\n");
   const auto m = input_error([&] { read_particle_csv<3>(path, 0.1); });
   EXPECT_NE(m.find(":5: "), std::string::npos) << m;  // the malformed row, counting skipped lines
-  const auto ok = write_file("3d_ok.csv", "# exported by hand\n\nkind, z, y, x\nfluid, 3, 2, 1\r\nwall,+1e-1,0,-0\n");
+  const auto ok =
+      write_file("3d_ok.csv", "# exported by hand\n\nkind, z, y, x\nfluid, 3, 2, 1\r\nwall,+1e-1,0,-0\n");
   const auto b = read_particle_csv<3>(ok, 0.25);
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(b.positions[0], Vec<3>(1, 2, 3));
@@ -75,7 +77,8 @@ struct BadFile {
 
 TEST(ParticleCsv, EveryErrorNamesFileAndLine) {
   const std::vector<BadFile> cases = {
-      {"columns.csv", "x,y,kind,body,spacing\n0,0,fluid,0,0.1\n0,0,fluid,0\n", ":3: expected 5 columns, got 4"},
+      {"columns.csv", "x,y,kind,body,spacing\n0,0,fluid,0,0.1\n0,0,fluid,0\n",
+       ":3: expected 5 columns, got 4"},
       {"number.csv", "x,y,kind\n0,0,fluid\n0,abc,fluid\n", ":3: column 'y': 'abc' is not a number"},
       {"trailing.csv", "x,y,kind\n0,1.5x,fluid\n", ":2: column 'y': '1.5x' is not a number"},
       {"empty_cell.csv", "x,y,kind\n,1,fluid\n", ":2: column 'x': '' is not a number"},
@@ -98,7 +101,8 @@ TEST(ParticleCsv, EveryErrorNamesFileAndLine) {
     EXPECT_EQ(m.rfind(path + c.expected, 0), 0u) << "got: " << m << "\nexpected: " << path + c.expected;
   }
   const std::string path = write_file("2d_in_3d.csv", "x,y,kind\n0,0,fluid\n");
-  EXPECT_EQ(input_error([&] { read_particle_csv<3>(path, 0.1); }).rfind(path + ":1: missing column 'z'", 0), 0u);
+  EXPECT_EQ(input_error([&] { read_particle_csv<3>(path, 0.1); }).rfind(path + ":1: missing column 'z'", 0),
+            0u);
   EXPECT_NE(input_error([&] { read_particle_csv<2>(temp_path("absent.csv"), 0.1); }).find("cannot open"),
             std::string::npos);
 }

@@ -34,7 +34,8 @@ void expect_selects(const io::RegionSpec& spec, Inside&& inside, unsigned seed) 
   for (Index i = 0; i < s.local_count(); ++i) {
     const Kind k = s.template get<field::ParticleKind>()[i];
     const int b = s.template get<field::Body>()[i];
-    const bool kind_ok = spec.kinds.empty() || std::find(spec.kinds.begin(), spec.kinds.end(), k) != spec.kinds.end();
+    const bool kind_ok =
+        spec.kinds.empty() || std::find(spec.kinds.begin(), spec.kinds.end(), k) != spec.kinds.end();
     bool body_ok = spec.bodies.empty();
     for (const auto& name : spec.bodies) body_ok = body_ok || ids.at(name) == b;
     if (kind_ok && body_ok && inside(s.template get<field::Position>()[i])) expected.push_back(i);
@@ -45,34 +46,50 @@ void expect_selects(const io::RegionSpec& spec, Inside&& inside, unsigned seed) 
 
 TEST(Region, BoxWithBodyAndKindFilters) {
   io::RegionSpec spec{io::BoxShape{{0, 0}, {1, 0.5}}, {"water", "plate"}, {Kind::fluid, Kind::thin_wall}, {}};
-  expect_selects<2>(spec, [](const Vec<2>& x) { return x.x() >= 0 && x.x() <= 1 && x.y() >= 0 && x.y() <= 0.5; }, 1);
+  expect_selects<2>(
+      spec, [](const Vec<2>& x) { return x.x() >= 0 && x.x() <= 1 && x.y() >= 0 && x.y() <= 0.5; }, 1);
   spec.kinds.clear();
-  expect_selects<2>(spec, [](const Vec<2>& x) { return x.x() >= 0 && x.x() <= 1 && x.y() >= 0 && x.y() <= 0.5; }, 2);
+  expect_selects<2>(
+      spec, [](const Vec<2>& x) { return x.x() >= 0 && x.x() <= 1 && x.y() >= 0 && x.y() <= 0.5; }, 2);
 }
 
 TEST(Region, PolygonCircleHalfSpaceAndNoShape) {
-  const io::RegionSpec l_shape{io::PolygonShape{{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}, {}, {}, {}};
-  expect_selects<2>(l_shape, [](const Vec<2>& x) {
-    return x.x() >= 0 && x.y() >= 0 && ((x.x() <= 2 && x.y() <= 1) || (x.x() <= 1 && x.y() <= 2));
-  }, 3);
+  const io::RegionSpec l_shape{
+      io::PolygonShape{{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}, {}, {}, {}};
+  expect_selects<2>(
+      l_shape,
+      [](const Vec<2>& x) {
+        return x.x() >= 0 && x.y() >= 0 && ((x.x() <= 2 && x.y() <= 1) || (x.x() <= 1 && x.y() <= 2));
+      },
+      3);
   const io::RegionSpec circle{io::BallShape{{0.5, 0.5}, 0.7}, {}, {Kind::wall}, {}};
-  expect_selects<2>(circle, [](const Vec<2>& x) { return (x - Vec<2>(0.5, 0.5)).squaredNorm() <= 0.49; }, 4);
+  expect_selects<2>(
+      circle, [](const Vec<2>& x) { return (x - Vec<2>(0.5, 0.5)).squaredNorm() <= 0.49; }, 4);
   const io::RegionSpec ring{io::AnnulusShape{{0.5, 0.5}, 0.4, 0.9}, {}, {}, {}};
-  expect_selects<2>(ring, [](const Vec<2>& x) {
-    const Real r2 = (x - Vec<2>(0.5, 0.5)).squaredNorm();
-    return r2 >= 0.16 && r2 <= 0.81;
-  }, 5);
+  expect_selects<2>(
+      ring,
+      [](const Vec<2>& x) {
+        const Real r2 = (x - Vec<2>(0.5, 0.5)).squaredNorm();
+        return r2 >= 0.16 && r2 <= 0.81;
+      },
+      5);
   const io::RegionSpec above{io::HalfSpaceShape{{0, 0.3, 0}, {0, 2, 0}}, {"tank"}, {}, {}};
-  expect_selects<3>(above, [](const Vec<3>& x) { return x.y() >= 0.3; }, 6);
+  expect_selects<3>(
+      above, [](const Vec<3>& x) { return x.y() >= 0.3; }, 6);
   const io::RegionSpec everything{std::nullopt, {}, {Kind::dummy}, {}};
-  expect_selects<3>(everything, [](const Vec<3>&) { return true; }, 7);
+  expect_selects<3>(
+      everything, [](const Vec<3>&) { return true; }, 7);
   const io::RegionSpec sphere{io::BallShape{{0.5, 0.5, 0.5}, 0.8}, {}, {}, {}};
-  expect_selects<3>(sphere, [](const Vec<3>& x) { return (x - Vec<3>::Constant(0.5)).squaredNorm() <= 0.64; }, 8);
+  expect_selects<3>(
+      sphere, [](const Vec<3>& x) { return (x - Vec<3>::Constant(0.5)).squaredNorm() <= 0.64; }, 8);
   const io::RegionSpec pipe{io::CylinderShape{{0, 0, -0.5}, {0, 0, 3}, 1.0, 2.0, 0.5}, {}, {}, {}};
-  expect_selects<3>(pipe, [](const Vec<3>& x) {
-    const Real r2 = x.x() * x.x() + x.y() * x.y();
-    return x.z() >= -0.5 && x.z() <= 1.5 && r2 >= 0.25 && r2 <= 1.0;
-  }, 9);
+  expect_selects<3>(
+      pipe,
+      [](const Vec<3>& x) {
+        const Real r2 = x.x() * x.x() + x.y() * x.y();
+        return x.z() >= -0.5 && x.z() <= 1.5 && r2 >= 0.25 && r2 <= 1.0;
+      },
+      9);
 }
 
 TEST(Region, ContainsChecksEveryFilter) {
@@ -95,7 +112,9 @@ TEST(Region, UnknownBodyAndWrongDimensionNameTheRegion) {
   const auto m = input_error([&] { Region<2>(io::RegionSpec{std::nullopt, {"watr"}, {}, src}, ids); });
   EXPECT_EQ(m.rfind("case.toml:40: key 'boundaries.inlet.region': region names body 'watr'", 0), 0u) << m;
   EXPECT_NE(m.find("plate, tank, water"), std::string::npos) << m;
-  const auto d = input_error([&] { Region<3>(io::RegionSpec{io::AnnulusShape{{0, 0, 0}, 1, 2}, {}, {}, src}, ids); });
+  const auto d = input_error([&] {
+    Region<3>(io::RegionSpec{io::AnnulusShape{{0, 0, 0}, 1, 2}, {}, {}, src}, ids);
+  });
   EXPECT_EQ(d.rfind("case.toml:40: key 'boundaries.inlet.region': ", 0), 0u) << d;
 }
 

@@ -118,11 +118,21 @@ TEST(Shape, BoxBallAnnulusHalfSpaceLine) {
 TEST(Shape, WrongDimensionIsRejectedNamingTheSource) {
   const std::vector<std::string> messages = {
       input_error([] { make_shape<3>(l_shape, where()); }),
-      input_error([] { make_shape<3>(io::AnnulusShape{{0, 0, 0}, 1, 2}, where()); }),
-      input_error([] { make_shape<2>(io::CylinderShape{{0, 0}, {0, 1}, 1, 1, 0}, where()); }),
-      input_error([] { make_shape<2>(io::BoxShape{{0, 0, 0}, {1, 1, 1}}, where()); }),
-      input_error([] { make_shape<3>(io::BallShape{{0, 0}, 1}, where()); }),
-      input_error([] { make_shape<2>(io::LineShape{{0, 0}, {1, 0, 0}}, where()); }),
+      input_error([] {
+        make_shape<3>(io::AnnulusShape{{0, 0, 0}, 1, 2}, where());
+      }),
+      input_error([] {
+        make_shape<2>(io::CylinderShape{{0, 0}, {0, 1}, 1, 1, 0}, where());
+      }),
+      input_error([] {
+        make_shape<2>(io::BoxShape{{0, 0, 0}, {1, 1, 1}}, where());
+      }),
+      input_error([] {
+        make_shape<3>(io::BallShape{{0, 0}, 1}, where());
+      }),
+      input_error([] {
+        make_shape<2>(io::LineShape{{0, 0}, {1, 0, 0}}, where());
+      }),
   };
   for (const auto& m : messages) EXPECT_EQ(m.rfind("case.toml:12: key 'bodies.block.shape'", 0), 0u) << m;
   EXPECT_NE(messages[0].find("polygon"), std::string::npos);

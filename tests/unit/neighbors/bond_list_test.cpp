@@ -126,7 +126,9 @@ void expect_fields_survive_permutation(unsigned seed) {
   auto bonds = BondList<dim>::from_positions(std::span<const Vec<dim>>(x), dim == 2 ? 0.06 : 0.13);
   const Index n_bonds = bonds.bond_count();
   // Per-bond values that identify the bond by the ids of its particles.
-  auto tag = [](std::int64_t a, std::int64_t b) { return static_cast<Real>(std::min(a, b) * 10000 + std::max(a, b)); };
+  auto tag = [](std::int64_t a, std::int64_t b) {
+    return static_cast<Real>(std::min(a, b) * 10000 + std::max(a, b));
+  };
   auto& strain = bonds.template add<bond_field::PlasticStrain>();
   auto& broken = bonds.template get<bond_field::Broken>();
   const auto& id0 = store.template get<field::Id>();

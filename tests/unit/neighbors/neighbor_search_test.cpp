@@ -9,6 +9,7 @@
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/neighbors/brute_force.hpp"
+#include "ryushi/neighbors/spatial_order.hpp"
 #include "unit/neighbors/point_sets.hpp"
 
 namespace ryushi::neighbors {
@@ -28,6 +29,15 @@ NeighborList search(const std::vector<Vec<dim>>& x, Index n_local, Real radius, 
   return nl;
 }
 
+/// x in spatial order: the search's fast path (sorted arrays == particles).
+template <int dim>
+std::vector<Vec<dim>> spatial_order_of(const std::vector<Vec<dim>>& x, const CellGrid<dim>& grid) {
+  const auto order = spatial_order<dim>(std::span<const Vec<dim>>(x), grid);
+  std::vector<Vec<dim>> y;
+  for (Index k : order) y.push_back(x[static_cast<std::size_t>(k)]);
+  return y;
+}
+
 template <int dim>
 void expect_matches_brute_force(const std::vector<Vec<dim>>& x, Index n_local, Real radius,
                                 const DomainBox<dim>& box) {
@@ -42,7 +52,8 @@ void expect_matches_brute_force(const std::vector<Vec<dim>>& x, Index n_local, R
 // and must be left out (strict inequality).
 TEST(NeighborSearch, LatticeMatchesBruteForce2D) {
   const auto x = lattice<2>(24, 1.0);
-  for (Real r : {1.0, 1.5, 2.0, 2.1, 3.0, 4.0}) expect_matches_brute_force<2>(x, 24 * 24, r, box_of<2>(0, 23));
+  for (Real r : {1.0, 1.5, 2.0, 2.1, 3.0, 4.0})
+    expect_matches_brute_force<2>(x, 24 * 24, r, box_of<2>(0, 23));
 }
 
 TEST(NeighborSearch, LatticeMatchesBruteForce3D) {
@@ -57,6 +68,17 @@ TEST(NeighborSearch, InexactLatticeMatchesBruteForce) {
   for (Real r : {0.21, 0.3, 0.4}) expect_matches_brute_force<2>(x2, 900, r, box_of<2>(-1.3, 1.7));
   const auto x3 = lattice<3>(10, 0.1, 0.7);
   for (Real r : {0.21, 0.3, 0.4}) expect_matches_brute_force<3>(x3, 1000, r, box_of<3>(0.7, 1.7));
+}
+
+TEST(NeighborSearch, SpatiallyOrderedLatticeMatchesBruteForce) {
+  const auto x2 = lattice<2>(24, 1.0);
+  for (Real r : {2.0, 2.1, 3.0, 4.0})
+    expect_matches_brute_force<2>(spatial_order_of(x2, CellGrid<2>(box_of<2>(0, 23), r)), 24 * 24, r,
+                                  box_of<2>(0, 23));
+  const auto x3 = lattice<3>(10, 1.0);
+  for (Real r : {2.0, 2.1, 3.0, 4.0})
+    expect_matches_brute_force<3>(spatial_order_of(x3, CellGrid<3>(box_of<3>(0, 9), r)), 1000, r,
+                                  box_of<3>(0, 9));
 }
 
 TEST(NeighborSearch, LatticeNeighbourCountsAtTheCentre) {
@@ -117,6 +139,26 @@ TEST(NeighborSearch, ThreadCountDoesNotChangeTheList) {
   EXPECT_TRUE(same_lists(one, three));
 }
 
+// The AVX2 scan (where the CPU has it) and the portable scan give the same lists, in cell
+// order (sorted without a sort) and in any other order.
+TEST(NeighborSearch, PortableScanMatchesVectorScan) {
+  const bool avx2 = detail::avx2_scan_enabled();
+  for (bool enabled : {false, true}) {
+    detail::set_avx2_scan(enabled);
+    const auto x = random_points<3>(2000, box_of<3>(0, 1), 15);
+    expect_matches_brute_force<3>(x, 1500, 0.17, box_of<3>(0, 1));
+    const auto y = random_points<2>(2000, box_of<2>(0, 1), 16);
+    expect_matches_brute_force<2>(y, 2000, 0.06, box_of<2>(0, 1));
+    const auto ordered = spatial_order_of(y, NeighborSearch<2>(box_of<2>(0, 1), 0.06).grid());
+    expect_matches_brute_force<2>(ordered, 2000, 0.06, box_of<2>(0, 1));
+    expect_matches_brute_force<2>(ordered, 1300, 0.06, box_of<2>(0, 1));  // with a halo
+    const auto lat = lattice<3>(9, 1.0);
+    expect_matches_brute_force<3>(spatial_order_of(lat, NeighborSearch<3>(box_of<3>(0, 8), 3.0).grid()), 729,
+                                  3.0, box_of<3>(0, 8));
+  }
+  detail::set_avx2_scan(avx2);
+}
+
 TEST(NeighborSearch, RebuildReusesTheSearchAndGivesFreshLists) {
   const auto box = box_of<2>(0, 1);
   NeighborSearch<2> s(box, 0.05);
@@ -124,8 +166,16 @@ TEST(NeighborSearch, RebuildReusesTheSearchAndGivesFreshLists) {
   for (unsigned seed : {7u, 8u, 9u}) {
     const auto x = random_points<2>(seed == 8 ? 500 : 1500, box, seed);
     s.build(std::span<const Vec<2>>(x), static_cast<Index>(x.size()), nl);
-    EXPECT_TRUE(same_lists(nl, brute_force_neighbors<2>(std::span<const Vec<2>>(x), static_cast<Index>(x.size()), 0.05)));
+    EXPECT_TRUE(same_lists(
+        nl, brute_force_neighbors<2>(std::span<const Vec<2>>(x), static_cast<Index>(x.size()), 0.05)));
   }
+  // Same sizes again: the lists are rebuilt in place, without reallocating.
+  const auto x = random_points<2>(1500, box, 9);
+  const Index* indices = nl.indices.data();
+  const Index* offsets = nl.offsets.data();
+  s.build(std::span<const Vec<2>>(x), 1500, nl);
+  EXPECT_EQ(nl.indices.data(), indices);
+  EXPECT_EQ(nl.offsets.data(), offsets);
 }
 
 TEST(NeighborSearch, ParticleOutsideTheBoxIsANamedError) {

@@ -32,8 +32,7 @@ std::vector<Vec<dim>> random_points(int n, const DomainBox<dim>& box, unsigned s
   std::mt19937 gen(seed);
   std::vector<Vec<dim>> x(static_cast<std::size_t>(n));
   for (auto& v : x)
-    for (int k = 0; k < dim; ++k)
-      v[k] = std::uniform_real_distribution<Real>(box.min[k], box.max[k])(gen);
+    for (int k = 0; k < dim; ++k) v[k] = std::uniform_real_distribution<Real>(box.min[k], box.max[k])(gen);
   return x;
 }
 

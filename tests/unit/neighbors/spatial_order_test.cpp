@@ -20,7 +20,8 @@ using test::box_of;
 using test::random_points;
 
 template <int dim>
-void expect_cell_order(const std::vector<Vec<dim>>& x, const std::vector<Index>& order, const CellGrid<dim>& grid) {
+void expect_cell_order(const std::vector<Vec<dim>>& x, const std::vector<Index>& order,
+                       const CellGrid<dim>& grid) {
   // A permutation ...
   std::vector<Index> sorted = order;
   std::sort(sorted.begin(), sorted.end());
@@ -58,8 +59,10 @@ void expect_cell_order(const std::vector<Vec<dim>>& x, const std::vector<Index>&
     }
     if (!qin) continue;
     const auto cp = grid.coords(p), cq = grid.coords(q);
-    if (cp == cq) EXPECT_LT(order[k - 1], order[k]) << "ties keep index order";
-    else EXPECT_TRUE(z_less(cp, cq)) << "cells out of Z order at " << k;
+    if (cp == cq)
+      EXPECT_LT(order[k - 1], order[k]) << "ties keep index order";
+    else
+      EXPECT_TRUE(z_less(cp, cq)) << "cells out of Z order at " << k;
   }
 }
 
@@ -84,8 +87,8 @@ TEST(SpatialOrder, Z2x2CellsGoInMortonOrder) {
   // cells of 4/3: the grid keeps cells a little wider than asked.)
   const CellGrid<2> grid(box_of<2>(0, 4), 0.99);
   ASSERT_EQ(grid.cells(0), 4);
-  std::vector<Vec<2>> x = {Vec<2>(1.5, 1.5), Vec<2>(0.5, 1.5), Vec<2>(1.5, 0.5), Vec<2>(0.5, 0.5),
-                           Vec<2>(2.5, 0.5), Vec<2>(0.5, 2.5)};
+  std::vector<Vec<2>> x = {Vec<2>(1.5, 1.5), Vec<2>(0.5, 1.5), Vec<2>(1.5, 0.5),
+                           Vec<2>(0.5, 0.5), Vec<2>(2.5, 0.5), Vec<2>(0.5, 2.5)};
   EXPECT_EQ(spatial_order<2>(std::span<const Vec<2>>(x), grid), (std::vector<Index>{3, 2, 1, 0, 4, 5}));
 }
 

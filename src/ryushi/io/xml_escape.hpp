@@ -1,0 +1,24 @@
+#pragma once
+// Escaping of text placed in XML attributes (VTU array names, PVD file names).
+#include <string>
+#include <string_view>
+
+namespace ryushi::io {
+
+inline std::string xml_escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace ryushi::io
