@@ -2,6 +2,7 @@
 # Configure and build ryushi.  Usage: scripts/build.sh [release|asan] [extra cmake args...]
 #   release -> build/       (-O3, OpenMP; the default)
 #   asan    -> build-asan/  (Debug, AddressSanitizer + UndefinedBehaviorSanitizer)
+# RYUSHI_TARGETS="ryushi ..." builds only those targets; RYUSHI_JOBS sets the parallel jobs.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 config="${1:-release}"
@@ -19,4 +20,6 @@ if [ ! -f "$dir/CMakeCache.txt" ]; then
 else
   cmake -S "$root" -B "$dir" "${args[@]}" "$@" >/dev/null
 fi
-cmake --build "$dir" -j "$jobs"
+targets=()
+for t in ${RYUSHI_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$dir" -j "$jobs" "${targets[@]}"

@@ -65,7 +65,7 @@ int run_case(const std::string& case_file, const std::string& out_dir, int threa
   const fs::path png = out / (name + ".png");
   if (spec.output.picture) picture = render_picture(result.last_snapshot, spec.output.picture_field, png, quiet);
   if (!quiet) {
-    std::cout << fmt::format("done: {} steps, simulated {:.4g} s in {:.2f} s wall\n", result.summary.steps,
+    std::cout << fmt::format("done: {} steps, simulated {:.4g} s in {:.3g} s wall\n", result.summary.steps,
                              result.summary.simulated_time, result.summary.wall_time_s);
     std::cout << "ParaView series: " << fs::absolute(result.pvd).string() << "\n";
     if (picture) std::cout << "Picture:         " << fs::absolute(png).string() << "\n";
