@@ -36,6 +36,16 @@ target_compile_definitions(ryushi_lib PUBLIC RYUSHI_VERSION="${PROJECT_VERSION}"
                                              EIGEN_MPL2_ONLY)
 target_link_libraries(ryushi_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
                                         OpenMP::OpenMP_CXX)
+# Optional: SuiteSparse UMFPACK for the "umfpack" linear solver (Debian libsuitesparse-dev).
+find_library(UMFPACK_LIBRARY umfpack)
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse)
+if(UMFPACK_LIBRARY AND UMFPACK_INCLUDE_DIR)
+  target_link_libraries(ryushi_lib PUBLIC ${UMFPACK_LIBRARY})
+  target_include_directories(ryushi_lib PUBLIC ${UMFPACK_INCLUDE_DIR})
+  target_compile_definitions(ryushi_lib PUBLIC RYUSHI_HAVE_UMFPACK)
+else()
+  message(STATUS "UMFPACK not found: linear solver 'umfpack' disabled")
+endif()
 
 add_executable(ryushi apps/ryushi/main.cpp)
 target_link_libraries(ryushi PRIVATE ryushi_lib CLI11::CLI11)

@@ -1,6 +1,6 @@
 # Google Benchmark programs (bench/run.sh builds Release and runs them with 2 threads).
 find_package(benchmark REQUIRED)
-foreach(name bench_neighbors bench_operators bench_stream)
+foreach(name bench_neighbors bench_operators bench_stream bench_linsolve)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ryushi_lib benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

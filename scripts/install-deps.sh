@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsuitesparse-dev  # optional: UMFPACK for the 'umfpack' linear solver (GPL-2+)
   python3 python3-numpy python3-matplotlib
 )
 

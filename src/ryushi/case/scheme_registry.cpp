@@ -1,9 +1,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "ryushi/neighbors/bond_list.hpp"  // before context.hpp (see static_solid_scheme.cpp)
 #include "ryushi/case/scheme_particles_only.hpp"
 #include "ryushi/case/time_scheme.hpp"
 #include "ryushi/core/error.hpp"
+#include "ryushi/structure/static_solid_scheme.hpp"
 
 namespace ryushi::cases {
 namespace {
@@ -12,6 +14,7 @@ template <int dim>
 std::map<std::string, SchemeFactory<dim>> register_builtin_schemes() {
   std::map<std::string, SchemeFactory<dim>> r;
   r["none"] = [](const io::CaseSpec& s) { return std::make_unique<ParticlesOnlyScheme<dim>>(s); };
+  r["static_solid"] = [](const io::CaseSpec& s) { return std::make_unique<structure::StaticSolidScheme<dim>>(s); };
   return r;
 }
 

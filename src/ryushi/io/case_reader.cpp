@@ -13,6 +13,7 @@
 #include "ryushi/io/case_registry.hpp"
 #include "ryushi/io/case_shape_reader.hpp"
 #include "ryushi/io/toml_table_reader.hpp"
+#include "ryushi/linsolve/solver_registry.hpp"
 
 namespace ryushi::io {
 
@@ -73,6 +74,19 @@ OutputSpec read_output(TableReader& t) {
   t.check(!o.picture_field.empty(), "picture_field", "must not be empty");
   t.finish();
   return o;
+}
+
+StaticSolidSpec read_static_solid(TableReader& t) {
+  StaticSolidSpec s;
+  s.source = t.ref();
+  s.linear_solver = t.optional_choice("linear_solver", linsolve::builtin_solver_names(), s.linear_solver);
+  s.tolerance = t.optional_quantity("tolerance", dims::none, s.tolerance);
+  t.check(s.tolerance > 0 && s.tolerance < 1, "tolerance", fmt::format("must be in (0, 1) (got {})", s.tolerance));
+  s.max_iterations = t.optional<int>("max_iterations", s.max_iterations);
+  t.check(s.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.max_iterations));
+  s.gradient = t.optional_choice("gradient", {"mps", "corrected", "quadratic"}, s.gradient);
+  t.finish();
+  return s;
 }
 
 /// The registered keys of `schema`, into `values` (SI) and `options`.
@@ -149,7 +163,8 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   const TomlContext context{source_name, apply_overrides(root, overrides)};
   TableReader top(root, "", context, 1);
   // The top-level tables first, so a misspelt one is reported before what it leaves missing.
-  for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes"})
+  for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes",
+                           "static_solid"})
     top.node(name);
   top.finish();
   const std::filesystem::path file(source_name);
@@ -164,6 +179,7 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   const int d = spec.simulation.dimension;
   if (auto t = top.optional_table("mps")) spec.mps = read_mps(*t);
   if (auto t = top.optional_table("output")) spec.output = read_output(*t);
+  if (auto t = top.optional_table("static_solid")) spec.static_solid = read_static_solid(*t);
   if (auto t = top.optional_table("materials"))
     for (auto& [name, m] : t->sub_tables()) {
       check_name(*t, name);

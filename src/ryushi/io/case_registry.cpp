@@ -4,12 +4,34 @@ namespace ryushi::io {
 
 namespace {
 using V = KeySchema::Value;
+/// N/m: a 2D load per unit thickness.
+constexpr Dimension force_per_length{{1, 0, -2, 0}};
 }  // namespace
 
 const std::vector<TypeSchema>& boundary_types() {
   static const std::vector<TypeSchema> types = {
       // Sets the velocity of the region's particles at the start.
       {"initial_velocity", {{"value", V::vector, dims::velocity, true, {}, ""}}},
+      // Static solid: prescribed displacement (constant or an exact solution) on the region.
+      {"displacement",
+       {{"value", V::vector, dims::length, false, {}, ""},
+        {"components", V::string, dims::none, false, {"all", "x", "y", "z", "xy", "xz", "yz"}, "all"},
+        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
+        {"load", V::number, force_per_length, false, {}, ""},
+        {"length", V::number, dims::length, false, {}, ""},
+        {"depth", V::number, dims::length, false, {}, ""},
+        {"stress", V::number, dims::pressure, false, {}, ""},
+        {"radius", V::number, dims::length, false, {}, ""}}},
+      // Static solid: traction (force per area) on a flat face with outward normal.
+      {"traction",
+       {{"normal", V::vector, dims::none, true, {}, ""},
+        {"value", V::vector, dims::pressure, false, {}, ""},
+        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
+        {"load", V::number, force_per_length, false, {}, ""},
+        {"length", V::number, dims::length, false, {}, ""},
+        {"depth", V::number, dims::length, false, {}, ""},
+        {"stress", V::number, dims::pressure, false, {}, ""},
+        {"radius", V::number, dims::length, false, {}, ""}}},
   };
   return types;
 }
@@ -26,7 +48,7 @@ const std::vector<TypeSchema>& probe_types() {
 }
 
 const std::vector<std::string>& solver_names() {
-  static const std::vector<std::string> names = {"none"};
+  static const std::vector<std::string> names = {"none", "static_solid"};
   return names;
 }
 

@@ -134,6 +134,15 @@ struct SimulationSpec {
   Point gravity;                 ///< m/s^2; default zero
 };
 
+/// [static_solid]: the linear solve of solver "static_solid" (structure/static_solid_scheme.hpp).
+struct StaticSolidSpec {
+  std::string linear_solver = "sparse_lu";  ///< a linsolve backend name
+  Real tolerance = 1e-10;                   ///< relative residual
+  int max_iterations = 10000;               ///< iterative backends
+  std::string gradient = "quadratic";       ///< rows (10): "mps" (the seed's), "corrected", "quadratic"
+  SourceRef source;
+};
+
 struct CaseSpec {
   std::string file;              ///< path of the case file
   SimulationSpec simulation;
@@ -143,6 +152,7 @@ struct CaseSpec {
   std::vector<BodySpec> bodies;
   std::vector<BoundarySpec> boundaries;
   std::vector<ProbeSpec> probes;
+  StaticSolidSpec static_solid;
 
   const MaterialSpec* find_material(const std::string& name) const;
   const BodySpec* find_body(const std::string& name) const;

@@ -1,0 +1,74 @@
+#include "ryushi/linsolve/linear_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "ryushi/core/error.hpp"
+
+namespace ryushi::linsolve {
+
+LinearSolver::~LinearSolver() = default;
+
+std::string format_sci(Real x) {
+  if (!std::isfinite(x)) return fmt::format("{}", x);
+  std::string s = fmt::format("{:.1e}", x);  // "3.2e-04", "1.0e-10"
+  const auto e = s.find('e');
+  std::string mantissa = s.substr(0, e), exponent = s.substr(e + 1);
+  if (mantissa.size() > 2 && mantissa.substr(mantissa.size() - 2) == ".0")
+    mantissa.resize(mantissa.size() - 2);
+  std::string sign;
+  if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+')) {
+    if (exponent[0] == '-') sign = "-";
+    exponent.erase(0, 1);
+  }
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  return mantissa + "e" + sign + exponent;
+}
+
+void require_converged(const SolveReport& report, const std::string& system) {
+  if (report.converged) return;
+  throw SolverError(fmt::format("{}: {} did not converge: {} iterations, relative residual {} > tolerance {}",
+                                system, report.solver, report.iterations, format_sci(report.residual),
+                                format_sci(report.tolerance)));
+}
+
+void check_operator(const SparseMatrix& A, const std::string& system, const std::string& solver) {
+  if (A.rows() != A.cols() || A.rows() == 0)
+    throw SolverError(fmt::format("{}: {}: the matrix must be square and non-empty, got {} x {}", system,
+                                  solver, A.rows(), A.cols()));
+  for (int i = 0; i < A.outerSize(); ++i)
+    for (SparseMatrix::InnerIterator it(A, i); it; ++it)
+      if (!std::isfinite(it.value()))
+        throw SolverError(fmt::format("{}: {}: the matrix has {} at row {}, column {}", system, solver,
+                                      it.value(), i, it.index()));
+  const Index row = first_zero_row(A);
+  if (row >= 0)
+    throw SolverError(
+        fmt::format("{}: {}: the matrix is singular: row {} (of {}) is zero", system, solver, row, A.rows()));
+}
+
+void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& system,
+               const std::string& solver) {
+  if (!has_operator)
+    throw SolverError(fmt::format("{}: {}: solve() called before set_operator()", system, solver));
+  if (b.size() != n)
+    throw SolverError(fmt::format("{}: {}: right-hand side has {} entries, the matrix {} rows", system,
+                                  solver, b.size(), n));
+}
+
+void check_params(const SolverParams& p) {
+  const auto bad = [&](const char* key, const std::string& why) {
+    throw InputError(fmt::format("{}: linear solver '{}': key '{}': {}", p.system_name, p.type, key, why));
+  };
+  if (!(p.tolerance > 0 && p.tolerance < 1))
+    bad("tolerance", fmt::format("must be in (0, 1), got {}", p.tolerance));
+  if (p.max_iterations < 1) bad("max_iterations", fmt::format("must be >= 1, got {}", p.max_iterations));
+  if (!(p.ilut_drop_tolerance >= 0 && p.ilut_drop_tolerance < 1))
+    bad("ilut_drop_tolerance", fmt::format("must be in [0, 1), got {}", p.ilut_drop_tolerance));
+  if (p.ilut_fill_factor < 1)
+    bad("ilut_fill_factor", fmt::format("must be >= 1, got {}", p.ilut_fill_factor));
+  if (p.gmres_restart < 1) bad("gmres_restart", fmt::format("must be >= 1, got {}", p.gmres_restart));
+}
+
+}  // namespace ryushi::linsolve

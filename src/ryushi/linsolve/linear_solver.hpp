@@ -1,0 +1,91 @@
+#pragma once
+// LinearSolver: the narrow interface between the physics that assembles A x = b and the
+// backends that solve it (style habit 7). A backend is chosen by the string SolverParams::type
+// (see solver_registry.hpp): "sparse_lu", "umfpack", "bicgstab_ilut", "gmres_ilut", "cg_ic".
+//
+//   auto solver = linsolve::make_linear_solver(params);   // InputError for an unknown type
+//   solver->set_operator(A);       // factorise / build the preconditioner; SolverError if singular
+//   auto report = solver->solve(b, x);
+//   linsolve::require_converged(report, params.system_name);   // SolverError with the figures
+//
+// Residual: every backend reports the TRUE relative residual |b - A x|_2 / |b|_2, computed
+// after the solve (not the recursively updated one of the Krylov method).
+// Iterative backends: not converging within max_iterations is not an exception; the report has
+// converged = false, the iterations spent and the residual reached. Direct backends: a singular
+// matrix is always a SolverError whose message says "singular" and names the system.
+#include <string>
+
+#include "ryushi/core/types.hpp"
+#include "ryushi/linsolve/sparse_matrix.hpp"
+
+namespace ryushi::linsolve {
+
+/// What one solve did.
+struct SolveReport {
+  bool converged = false;
+  /// Krylov iterations (summed over restarts); for a direct solver the number of
+  /// back-substitutions (1 + iterative-refinement steps).
+  int iterations = 0;
+  /// Relative residual |b - A x|_2 / |b|_2 of the returned x (0 when b = 0).
+  Real residual = 0;
+  /// The tolerance the solve was asked for (SolverParams::tolerance).
+  Real tolerance = 0;
+  /// Time of the last set_operator (factorisation or preconditioner) and of this solve.
+  double setup_seconds = 0;
+  double solve_seconds = 0;
+  /// The backend's name, e.g. "bicgstab_ilut".
+  std::string solver;
+};
+
+/// Choice and settings of a linear solver (from the case file; checked by the backends).
+struct SolverParams {
+  std::string type = "sparse_lu";             ///< backend name, see builtin_solver_names()
+  Real tolerance = 1e-10;                     ///< converged when |b - A x| / |b| <= tolerance (> 0)
+  int max_iterations = 10000;                 ///< iterative backends: iteration budget per solve (>= 1)
+  std::string system_name = "linear system";  ///< used in messages: "static solid 'beam'"
+  /// Incomplete LU (bicgstab_ilut, gmres_ilut): entries below drop_tolerance * |row|_2 are
+  /// dropped; at most fill_factor * (nnz of the row) entries are kept per row of L and of U.
+  /// Defaults: the fastest setup + solve of the u-R-D cantilever at 2.6e4 unknowns among
+  /// drop 1e-2..1e-4, fill 2..10 (bench/bench_linsolve.cpp).
+  Real ilut_drop_tolerance = 1e-3;
+  int ilut_fill_factor = 5;
+  int gmres_restart = 50;  ///< Krylov vectors before GMRES restarts (>= 1)
+  /// Iterative backends: start from the x passed to solve() when it has the right size
+  /// (a warm start for time stepping); otherwise from x = 0.
+  bool warm_start = false;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver();
+  /// Factorise A or build its preconditioner. A is referenced (for the residual, and by the
+  /// Krylov methods), so it must stay alive and unchanged until the next set_operator. Throws
+  /// SolverError naming the system if A is not square, has a zero row or is singular.
+  virtual void set_operator(const SparseMatrix& A) = 0;
+  /// A temporary would dangle: refused at compile time.
+  void set_operator(const SparseMatrix&& A) = delete;
+  /// Solve A x = b for x (resized to A's size). Throws SolverError if no operator is set,
+  /// b has the wrong size, or (direct backends) A turns out numerically singular.
+  virtual SolveReport solve(const Vector& b, Vector& x) = 0;
+  virtual std::string name() const = 0;
+};
+
+/// Throws SolverError if the solve did not converge, e.g. "static solid 'beam': bicgstab_ilut
+/// did not converge: 10000 iterations, relative residual 3.2e-04 > tolerance 1e-10".
+void require_converged(const SolveReport& report, const std::string& system);
+
+/// For backends: SolverError naming the system and solver if A is not square, has a NaN or
+/// infinite entry, or has a zero row ("... is singular: row 17 (of 400) is zero").
+void check_operator(const SparseMatrix& A, const std::string& system, const std::string& solver);
+
+/// For backends: SolverError if no operator was set or b does not match its size n.
+void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& system,
+               const std::string& solver);
+
+/// x in short scientific notation for messages: 3.2e-4, 1e-10, 2.5e+3.
+std::string format_sci(Real x);
+
+/// Checks the ranges of params; InputError naming the key ("tolerance", ...) otherwise.
+void check_params(const SolverParams& params);
+
+}  // namespace ryushi::linsolve

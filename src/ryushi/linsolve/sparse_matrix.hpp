@@ -1,0 +1,36 @@
+#pragma once
+// The sparse matrix every linear solver of ryushi takes, and the few norms they share.
+//
+// Storage: compressed ROW-major (CSR), 32-bit indices. A particle method assembles one row (or
+// one block of rows) per particle, so rows are the natural unit; build it with
+// `A.setFromTriplets(triplets.begin(), triplets.end())` (duplicates are summed) and keep it
+// compressed (setFromTriplets does). Row-major also lets Eigen run the matrix-vector product of
+// the Krylov solvers on all OpenMP threads. The direct backends (SparseLU, UMFPACK) copy the
+// matrix to column-major once in set_operator; that costs one extra copy of A, small beside the
+// LU factors. With 32-bit indices nnz must stay below 2^31 (4e6 unknowns x 44 per row: 1.8e8).
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "ryushi/core/types.hpp"
+
+namespace ryushi::linsolve {
+
+using SparseMatrix = Eigen::SparseMatrix<Real, Eigen::RowMajor, int>;
+using Vector = Eigen::VectorXd;
+
+/// Relative residual |b - A x|_2 / |b|_2; |b - A x|_2 itself when b = 0.
+Real relative_residual(const SparseMatrix& A, const Vector& b, const Vector& x);
+
+/// Infinity norm of A: max_i sum_j |a_ij|.
+Real norm_inf(const SparseMatrix& A);
+
+/// Index of the first row with no non-zero entry (explicit zeros count as zero); -1 if none.
+Index first_zero_row(const SparseMatrix& A);
+
+/// Largest |a_ij - a_ji| over all entries (0 for a symmetric matrix).
+Real max_asymmetry(const SparseMatrix& A);
+
+/// True if every entry of v is finite.
+bool all_finite(const Vector& v);
+
+}  // namespace ryushi::linsolve

@@ -1,0 +1,160 @@
+#include "ryushi/structure/solid_boundary.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <optional>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/geometry/region.hpp"
+#include "ryushi/structure/exact_solutions.hpp"
+#include "ryushi/structure/traction_load.hpp"
+
+namespace ryushi::structure {
+
+namespace {
+
+std::string where(const io::BoundarySpec& b, const std::string& key) {
+  return fmt::format("{}:{}: key 'boundary.{}.{}'", b.source.file, b.source.line, b.name, key);
+}
+
+Real number(const io::BoundarySpec& b, const std::string& key) {
+  const auto it = b.values.find(key);
+  if (it == b.values.end())
+    throw InputError(fmt::format("{}: missing (required by function '{}')", where(b, key), b.options.at("function")));
+  return it->second.at(0);
+}
+
+std::string option(const io::BoundarySpec& b, const std::string& key, const std::string& fallback) {
+  const auto it = b.options.find(key);
+  return it == b.options.end() || it->second.empty() ? fallback : it->second;
+}
+
+template <int dim>
+Vec<dim> vector(const io::BoundarySpec& b, const std::string& key) {
+  Vec<dim> v = Vec<dim>::Zero();
+  if (const auto it = b.values.find(key); it != b.values.end())
+    for (int a = 0; a < dim; ++a) v[a] = it->second.at(static_cast<std::size_t>(a));
+  return v;
+}
+
+/// The exact stress and displacement fields of `function` (2D), nullopt for "constant".
+struct ExactField {
+  std::function<Vec<2>(const Vec<2>&)> displacement;
+  std::function<PlaneStress(const Vec<2>&)> stress;
+};
+
+std::optional<ExactField> exact_field(const io::BoundarySpec& b, const ElasticConstants& c, int dim) {
+  const std::string f = option(b, "function", "constant");
+  if (f == "constant") return std::nullopt;
+  for (const char* k : {"value"})
+    if (b.values.count(k)) throw InputError(fmt::format("{}: not allowed with function '{}'", where(b, k), f));
+  if (dim != 2) throw InputError(fmt::format("{}: function '{}' is a 2D solution", where(b, "function"), f));
+  if (f == "timoshenko") {
+    for (const char* k : {"stress", "radius"})
+      if (b.values.count(k)) throw InputError(fmt::format("{}: a key of function 'kirsch'", where(b, k)));
+    const TimoshenkoBeam beam{number(b, "load"), number(b, "length"), number(b, "depth"), c.young,
+                              c.poisson, c.plane_strain};
+    if (!(beam.length > 0 && beam.depth > 0))
+      throw InputError(fmt::format("{}: length and depth must be > 0", where(b, "length")));
+    return ExactField{[beam](const Vec<2>& x) { return beam.displacement(x); },
+                      [beam](const Vec<2>& x) { return beam.stress(x); }};
+  }
+  for (const char* k : {"load", "length", "depth"})
+    if (b.values.count(k)) throw InputError(fmt::format("{}: a key of function 'timoshenko'", where(b, k)));
+  const KirschPlate plate{number(b, "stress"), number(b, "radius"), c.young, c.poisson, c.plane_strain};
+  if (!(plate.radius > 0)) throw InputError(fmt::format("{}: must be > 0", where(b, "radius")));
+  return ExactField{[plate](const Vec<2>& x) { return plate.displacement(x); },
+                    [plate](const Vec<2>& x) { return plate.stress(x); }};
+}
+
+std::uint8_t component_mask(const io::BoundarySpec& b, int dim) {
+  const std::string c = option(b, "components", "all");
+  if (c == "all") return static_cast<std::uint8_t>((1u << dim) - 1);
+  std::uint8_t m = 0;
+  for (const char ch : c) {
+    const int a = ch - 'x';
+    if (a < 0 || a >= dim)
+      throw InputError(fmt::format("{}: component '{}' does not exist in {}D", where(b, "components"), ch, dim));
+    m |= static_cast<std::uint8_t>(1u << a);
+  }
+  return m;
+}
+
+}  // namespace
+
+template <int dim>
+SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<dim>& particles,
+                                  const std::vector<const ElasticConstants*>& material,
+                                  const std::vector<Real>& density, Real l0) {
+  const Index n = particles.local_count();
+  const auto& x = particles.template get<field::Position>();
+  SolidLoads<dim> loads;
+  loads.fixed.assign(static_cast<std::size_t>(n), 0);
+  loads.fixed_value.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  loads.body_force.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  Vec<dim> g = Vec<dim>::Zero();
+  for (int a = 0; a < dim && a < static_cast<int>(spec.simulation.gravity.size()); ++a)
+    g[a] = spec.simulation.gravity[static_cast<std::size_t>(a)];
+  for (Index i = 0; i < n; ++i)
+    if (material[static_cast<std::size_t>(i)]) loads.body_force[static_cast<std::size_t>(i)] = density[static_cast<std::size_t>(i)] * g;
+
+  const auto ids = geometry::body_ids(spec);
+  for (const auto& b : spec.boundaries) {
+    if (b.type != "displacement" && b.type != "traction") continue;
+    const geometry::Region<dim> region(b.region, ids, 1e-9 * l0);
+    std::vector<Index> sel;
+    for (const Index i : region.select(particles))
+      if (material[static_cast<std::size_t>(i)]) sel.push_back(i);
+    if (sel.empty())
+      throw InputError(fmt::format("{}:{}: boundary '{}': its region selects no solid particle",
+                                   b.source.file, b.source.line, b.name));
+    loads.selected[b.name] = static_cast<Index>(sel.size());
+    const ElasticConstants& c = *material[static_cast<std::size_t>(sel.front())];
+    const auto exact = exact_field(b, c, dim);
+    if (b.type == "displacement") {
+      if (b.values.count("normal")) throw InputError(fmt::format("{}: a key of type 'traction'", where(b, "normal")));
+      const std::uint8_t mask = component_mask(b, dim);
+      const Vec<dim> value = vector<dim>(b, "value");
+      for (const Index i : sel) {
+        const auto k = static_cast<std::size_t>(i);
+        Vec<dim> u = value;
+        if constexpr (dim == 2)
+          if (exact) u = exact->displacement(x[k]);
+        for (int a = 0; a < dim; ++a)
+          if (mask & (1u << a)) loads.fixed_value[k][a] = u[a];
+        loads.fixed[k] |= mask;
+      }
+    } else {
+      if (b.options.count("components") && option(b, "components", "all") != "all")
+        throw InputError(fmt::format("{}: a key of type 'displacement'", where(b, "components")));
+      const Vec<dim> normal = vector<dim>(b, "normal");
+      if (!(normal.norm() > 0)) throw InputError(fmt::format("{}: must not be zero", where(b, "normal")));
+      const Vec<dim> nn = normal.normalized();
+      const Vec<dim> value = vector<dim>(b, "value");
+      TractionField<dim> t = [value](const Vec<dim>&) { return value; };
+      if constexpr (dim == 2)
+        if (exact)
+          t = [stress = exact->stress, nn](const Vec<2>& p) {
+            const PlaneStress s = stress(p);
+            return Vec<2>(s[0] * nn.x() + s[2] * nn.y(), s[2] * nn.x() + s[1] * nn.y());
+          };
+      const std::span<const Vec<dim>> xs(x.data(), static_cast<std::size_t>(n));
+      const auto forces = traction_forces<dim>(xs, sel, nn, l0, t);
+      const Real volume = std::pow(l0, dim);
+      for (std::size_t k = 0; k < sel.size(); ++k)
+        loads.body_force[static_cast<std::size_t>(sel[k])] += forces[k] / volume;
+    }
+  }
+  return loads;
+}
+
+template SolidLoads<2> build_solid_loads<2>(const io::CaseSpec&, const ParticleStore<2>&,
+                                            const std::vector<const ElasticConstants*>&,
+                                            const std::vector<Real>&, Real);
+template SolidLoads<3> build_solid_loads<3>(const io::CaseSpec&, const ParticleStore<3>&,
+                                            const std::vector<const ElasticConstants*>&,
+                                            const std::vector<Real>&, Real);
+
+}  // namespace ryushi::structure

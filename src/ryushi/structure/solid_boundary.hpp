@@ -1,0 +1,40 @@
+#pragma once
+// Boundary conditions of a static solid from [boundary.NAME] specs (docs/case-format.md):
+//
+//   type = "displacement"  prescribed u on the region's solid particles: `value` (m, default 0)
+//                          or `function` = "timoshenko" | "kirsch" (references.md 1.1, 2.2);
+//                          `components` = "all" | "x" | "y" | "z" | "xy" | "xz" | "yz".
+//   type = "traction"      traction t (Pa) on a flat face with outward `normal`: `value` or
+//                          `function` (t = sigma_exact . n); forces by traction_load.hpp.
+//
+// Function keys: timoshenko: load P (N/m), length L, depth D (m); E, nu and plane from the
+// material of the region's body. kirsch: stress (Pa), radius (m). Both are 2D only.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ryushi/core/particle_store.hpp"
+#include "ryushi/io/case_spec.hpp"
+#include "ryushi/structure/elastic_constants.hpp"
+
+namespace ryushi::structure {
+
+/// What the boundary conditions do to the solid's particles (indexed by particle).
+template <int dim>
+struct SolidLoads {
+  std::vector<std::uint8_t> fixed;       ///< bit a: component a prescribed
+  std::vector<Vec<dim>> fixed_value;     ///< m
+  std::vector<Vec<dim>> body_force;      ///< N/m^3 (gravity + tractions / l0^dim)
+  std::map<std::string, Index> selected; ///< boundary name -> solid particles it acts on
+};
+
+/// `material[i]`: the constants of solid particle i (nullptr for the other particles).
+/// Gravity (rho g) is added for solid particles of body density `density[i]`.
+/// Throws InputError naming the boundary and key for a missing or meaningless key, a
+/// region with no solid particle, or a 3D function.
+template <int dim>
+SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<dim>& particles,
+                                  const std::vector<const ElasticConstants*>& material,
+                                  const std::vector<Real>& density, Real l0);
+
+}  // namespace ryushi::structure

@@ -1,0 +1,31 @@
+#pragma once
+// Particle fields recovered from a static solid solution (solid_recovery.hpp): strain and
+// stress components (one field per component, as ParaView reads them), the von Mises
+// equivalent stress and the deformed position x + u. Displacement, Rotation and Divergence are
+// the core tags (core/fields.hpp).
+#include "ryushi/core/fields.hpp"
+
+namespace ryushi::structure::field {
+
+using ryushi::field::ScalarField;
+using ryushi::field::VectorField;
+
+struct StrainXX : ScalarField<Real> { static constexpr std::string_view label = "strain_xx"; };
+struct StrainYY : ScalarField<Real> { static constexpr std::string_view label = "strain_yy"; };
+struct StrainZZ : ScalarField<Real> { static constexpr std::string_view label = "strain_zz"; };
+struct StrainXY : ScalarField<Real> { static constexpr std::string_view label = "strain_xy"; };
+struct StrainYZ : ScalarField<Real> { static constexpr std::string_view label = "strain_yz"; };
+struct StrainXZ : ScalarField<Real> { static constexpr std::string_view label = "strain_xz"; };
+struct StressXX : ScalarField<Real> { static constexpr std::string_view label = "stress_xx"; };
+struct StressYY : ScalarField<Real> { static constexpr std::string_view label = "stress_yy"; };
+/// Plane strain: nu (s_xx + s_yy); plane stress: 0.
+struct StressZZ : ScalarField<Real> { static constexpr std::string_view label = "stress_zz"; };
+struct StressXY : ScalarField<Real> { static constexpr std::string_view label = "stress_xy"; };
+struct StressYZ : ScalarField<Real> { static constexpr std::string_view label = "stress_yz"; };
+struct StressXZ : ScalarField<Real> { static constexpr std::string_view label = "stress_xz"; };
+/// sqrt(((s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2)/2), Pa.
+struct VonMises : ScalarField<Real> { static constexpr std::string_view label = "von_mises"; };
+/// x + u, m.
+struct DeformedPosition : VectorField { static constexpr std::string_view label = "deformed_position"; };
+
+}  // namespace ryushi::structure::field

@@ -1,0 +1,99 @@
+#include "ryushi/structure/solid_recovery.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/kernels/weight.hpp"
+#include "ryushi/structure/solid_fields.hpp"
+
+namespace ryushi::structure {
+
+template <int dim>
+Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::span<const Vec<dim>> u,
+                                  const neighbors::BondList<dim>& bonds, Real re) {
+  const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
+  Tensor<dim> moment = Tensor<dim>::Zero(), du = Tensor<dim>::Zero();
+  const auto ii = static_cast<std::size_t>(i);
+  bonds.for_each_bond(i, [&](Index j, Index b) {
+    if (broken[static_cast<std::size_t>(b)]) return;
+    const Vec<dim> dx = x[static_cast<std::size_t>(j)] - x[ii];
+    const Real r2 = dx.squaredNorm(), w = kernels::weight(std::sqrt(r2), re);
+    moment += (w / r2) * dx * dx.transpose();
+    du += (w / r2) * (u[static_cast<std::size_t>(j)] - u[ii]) * dx.transpose();
+  });
+  Eigen::FullPivLU<Tensor<dim>> lu(moment);
+  if (lu.rank() < dim) return Tensor<dim>::Zero();
+  return du * lu.inverse();
+}
+
+template <int dim>
+Tensor<3> hooke_stress(const Tensor<dim>& strain, const ElasticConstants& c) {
+  Tensor<3> s = Tensor<3>::Zero();
+  const Real tr = strain.trace();
+  s.template topLeftCorner<dim, dim>() = c.lambda * tr * Tensor<dim>::Identity() + 2 * c.mu * strain;
+  if constexpr (dim == 2)
+    if (c.plane_strain) s(2, 2) = c.poisson * (s(0, 0) + s(1, 1));
+  return s;
+}
+
+Real von_mises(const Tensor<3>& s) {
+  const Tensor<3> dev = s - s.trace() / 3 * Tensor<3>::Identity();
+  return std::sqrt(1.5 * dev.cwiseProduct(dev).sum());
+}
+
+template <int dim>
+void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
+                    const std::vector<const ElasticConstants*>& material, Real re) {
+  using namespace structure::field;
+  const auto& xs = store.template get<ryushi::field::Position>();
+  const auto& us = store.template get<ryushi::field::Displacement>();
+  std::span<const Vec<dim>> x(xs.data(), xs.size()), u(us.data(), us.size());
+  auto& exx = store.template add<StrainXX>();
+  auto& eyy = store.template add<StrainYY>();
+  auto& exy = store.template add<StrainXY>();
+  auto& sxx = store.template add<StressXX>();
+  auto& syy = store.template add<StressYY>();
+  auto& szz = store.template add<StressZZ>();
+  auto& sxy = store.template add<StressXY>();
+  Real* ezz = nullptr; Real* eyz = nullptr; Real* exz = nullptr; Real* syz = nullptr; Real* sxz = nullptr;
+  if constexpr (dim == 3) {
+    ezz = store.template add<StrainZZ>().data();
+    eyz = store.template add<StrainYZ>().data();
+    exz = store.template add<StrainXZ>().data();
+    syz = store.template add<StressYZ>().data();
+    sxz = store.template add<StressXZ>().data();
+  }
+  auto& vm = store.template add<VonMises>();
+  auto& deformed = store.template add<DeformedPosition>();
+  parallel_for(store.local_count(), [&](Index i) {
+    const auto k = static_cast<std::size_t>(i);
+    deformed[k] = x[k];
+    const ElasticConstants* c = material[k];
+    if (!c) return;
+    deformed[k] = x[k] + u[k];
+    const Tensor<dim> g = displacement_gradient<dim>(i, x, u, bonds, re);
+    const Tensor<dim> e = (g + g.transpose()) / 2;
+    const Tensor<3> s = hooke_stress<dim>(e, *c);
+    exx[k] = e(0, 0); eyy[k] = e(1, 1); exy[k] = e(0, 1);
+    sxx[k] = s(0, 0); syy[k] = s(1, 1); szz[k] = s(2, 2); sxy[k] = s(0, 1);
+    if constexpr (dim == 3) {
+      ezz[k] = e(2, 2); eyz[k] = e(1, 2); exz[k] = e(0, 2);
+      syz[k] = s(1, 2); sxz[k] = s(0, 2);
+    }
+    vm[k] = von_mises(s);
+  });
+}
+
+template Tensor<2> displacement_gradient<2>(Index, std::span<const Vec<2>>, std::span<const Vec<2>>,
+                                            const neighbors::BondList<2>&, Real);
+template Tensor<3> displacement_gradient<3>(Index, std::span<const Vec<3>>, std::span<const Vec<3>>,
+                                            const neighbors::BondList<3>&, Real);
+template Tensor<3> hooke_stress<2>(const Tensor<2>&, const ElasticConstants&);
+template Tensor<3> hooke_stress<3>(const Tensor<3>&, const ElasticConstants&);
+template void recover_stress<2>(ParticleStore<2>&, const neighbors::BondList<2>&,
+                                const std::vector<const ElasticConstants*>&, Real);
+template void recover_stress<3>(ParticleStore<3>&, const neighbors::BondList<3>&,
+                                const std::vector<const ElasticConstants*>&, Real);
+
+}  // namespace ryushi::structure

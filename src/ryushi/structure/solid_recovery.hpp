@@ -1,0 +1,42 @@
+#pragma once
+// Recovery of strain and stress from a static solid solution.
+//
+// Displacement gradient by the corrected MPS gradient over the particle's bonds,
+//   G_i = [ sum_j w (u_j - u_i)(x_j - x_i)^T / r^2 ] [ sum_j w (x_j - x_i)(x_j - x_i)^T / r^2 ]^-1,
+// exact for linear fields at every particle (surfaces included); strain eps = (G + G^T)/2;
+// stress by Hooke's law sigma = lambda tr(eps) I + 2 mu eps (2D: lambda of plane stress or
+// plane strain, elastic_constants.hpp; s_zz = 0 in plane stress, nu (s_xx + s_yy) in plane
+// strain); von Mises s_vm = sqrt(3/2 s':s') of the full 3 x 3 stress.
+#include <span>
+#include <vector>
+
+#include "ryushi/core/particle_store.hpp"
+#include "ryushi/neighbors/bond_list.hpp"
+#include "ryushi/structure/elastic_constants.hpp"
+
+namespace ryushi::structure {
+
+template <int dim>
+using Tensor = Eigen::Matrix<Real, dim, dim>;
+
+/// G_i of particle i over its unbroken bonds (bond partners j with include[j] if given).
+/// A particle whose bonds do not span dim dimensions gets G = 0.
+template <int dim>
+Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::span<const Vec<dim>> u,
+                                  const neighbors::BondList<dim>& bonds, Real re);
+
+/// The 3 x 3 stress of a (plane) strain by Hooke's law.
+template <int dim>
+Tensor<3> hooke_stress(const Tensor<dim>& strain, const ElasticConstants& c);
+
+/// sqrt(3/2 s':s'), s' the deviator.
+Real von_mises(const Tensor<3>& stress);
+
+/// Writes the Strain*, Stress* (2D: xx, yy, xy and stress_zz; 3D: all six), VonMises and
+/// DeformedPosition fields (structure/solid_fields.hpp) of the particles with material[i]
+/// non-null, from the Displacement field; others get zero (deformed position = position).
+template <int dim>
+void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
+                    const std::vector<const ElasticConstants*>& material, Real re);
+
+}  // namespace ryushi::structure

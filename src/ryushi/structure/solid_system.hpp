@@ -1,0 +1,109 @@
+#pragma once
+// The static u-R-D system of a thick elastic solid (method.md section 3, seed equations (6),
+// (10), (11); Chikazawa, Koshizuka & Oka 2001), assembled from the persistent bond list of the
+// reference configuration.
+//
+// Unknowns per particle (6): u (dim), R (1 in 2D, 3 in 3D), D: 4 in 2D, 7 in 3D, in that order.
+// For a bond i-j: r = |x_j - x_i|, t = (x_j - x_i)/r, s = (-t_y, t_x) (2D), w = re/r - 1, and
+// n_i = sum_j w_ij over the bonds of i (the particle's own number density). Rows of i:
+//
+//   R_i - d/n_i sum_j ((u_j - u_i).s)/r w = 0          2D, (10)
+//   R_i - d/n_i sum_j (t x (u_j - u_i))/r w = 0         3D, R = curl u
+//   D_i - d/n_i sum_j ((u_j - u_i).t)/r w = 0           (10)
+//   2d/n0 sum_j w [ 2mu (u_j - u_i)/r^2 + mu ROT_ij/r + lambda (D_i + D_j)/2 t/r ] = -f_i   (11)
+//     ROT_ij = -(R_i + R_j)/2 s (2D),  t x (R_i + R_j)/2 (3D),
+//
+// (the factor d/n_i is the seed's form; RotationDivergenceForm below replaces d/n_i w t/r by a
+// corrected weight q_ij that is exact at free surfaces too), the discrete form of
+// 2mu lap u + mu curl R + lambda grad D = -f (5), which with R = curl u,
+// D = div u is the Navier equation mu lap u + (lambda + mu) grad div u = -f (4). Every pair term
+// of (11) is antisymmetric in i, j, so internal forces sum to zero (momentum is conserved), and
+// for a linear field u = A x the pair force is w/r sigma t (sigma from Hooke's law): an interior
+// particle of the lattice has zero residual. A free-surface particle has fewer bonds and no
+// other treatment. f is a force per volume (N/m^3): gravity rho g, or a traction force F_i
+// spread over the particle's volume l0^dim.
+//
+// Prescribed displacement: the momentum row of each prescribed component a of u_i is replaced
+// by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by re^2/(2 mu_i), so every
+// row of the system is of order one.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "ryushi/linsolve/sparse_matrix.hpp"
+#include "ryushi/neighbors/bond_list.hpp"
+
+namespace ryushi::structure {
+
+using SparseMatrix = linsolve::SparseMatrix;  ///< row-major
+using DenseVector = linsolve::Vector;
+
+/// How the R and D rows (10) turn the bond differences into a gradient:
+///   mps        the seed's d/n_i sum_j ... w/r (exact for linear u at interior particles);
+///   corrected  d/n_i replaced by the inverse of sum_j w (x_j - x_i)(x_j - x_i)^T / r^2, the
+///              corrected MPS gradient: identical on the interior of the lattice (where that
+///              sum is n_i/d I), and exact for linear u at free-surface particles too;
+///   quadratic  the linear part of a weighted least-squares fit of u_j - u_i by linear and
+///              quadratic terms (weights w/r^2): on the interior of the lattice the odd moments
+///              vanish and it equals the other two; at free surfaces and corners it is exact
+///              for quadratic u (pure bending), which removes the O(l0) surface error of the
+///              other forms (falls back to corrected where the fit is singular).
+enum class RotationDivergenceForm { mps, corrected, quadratic };
+
+/// Unknowns of one particle in the system vector.
+template <int dim>
+struct SolidBlock {
+  static constexpr int rotation_components = dim == 2 ? 1 : 3;
+  static constexpr int size = dim + rotation_components + 1;  ///< 4 in 2D, 7 in 3D
+  static constexpr int u(int a) { return a; }
+  static constexpr int rotation(int c) { return dim + c; }
+  static constexpr int divergence = dim + rotation_components;
+};
+
+template <int dim>
+struct SolidSystemInput {
+  std::span<const Vec<dim>> x;            ///< reference positions (indexed like the bond list)
+  const neighbors::BondList<dim>* bonds = nullptr;  ///< bonds of the solid; broken ones skipped
+  std::vector<Index> unknown;             ///< particle -> block number, -1 if not in the system
+  std::vector<Real> mu, lambda;           ///< per particle, Pa
+  std::vector<Vec<dim>> body_force;       ///< per particle, N/m^3 (empty: none)
+  std::vector<std::uint8_t> fixed;        ///< per particle: bit a set = component a prescribed
+  std::vector<Vec<dim>> fixed_value;      ///< per particle: the prescribed displacement, m
+  Real re = 0;                            ///< m
+  Real n0 = 0;                            ///< of the reference lattice at re
+  RotationDivergenceForm form = RotationDivergenceForm::quadratic;
+};
+
+struct SolidSystem {
+  SparseMatrix matrix;
+  DenseVector rhs;
+  std::vector<Index> particle_of;  ///< block number -> particle
+};
+
+/// Block numbers for the particles with in_system[i] true, in index order (-1 for the others).
+std::vector<Index> number_unknowns(const std::vector<bool>& in_system);
+
+/// Assemble (6), (10), (11) with the prescribed rows. Each particle writes only its own rows
+/// (deterministic for any thread count). Throws DomainError naming a particle of the system
+/// that has no bond.
+template <int dim>
+SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in);
+
+/// The system vector of the fields u, R, D of the particles (R: Real in 2D, Vec<3> in 3D).
+template <int dim, class RotationT>
+DenseVector pack_unknowns(const std::vector<Index>& particle_of, std::span<const Vec<dim>> u,
+                          std::span<const RotationT> rotation, std::span<const Real> divergence) {
+  using B = SolidBlock<dim>;
+  DenseVector v(static_cast<Eigen::Index>(particle_of.size()) * B::size);
+  for (std::size_t k = 0; k < particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(particle_of[k]);
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) v[o + B::u(a)] = u[i][a];
+    if constexpr (dim == 2) v[o + B::rotation(0)] = rotation[i];
+    else for (int c = 0; c < 3; ++c) v[o + B::rotation(c)] = rotation[i][c];
+    v[o + B::divergence] = divergence[i];
+  }
+  return v;
+}
+
+}  // namespace ryushi::structure

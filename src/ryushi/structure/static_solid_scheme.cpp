@@ -1,0 +1,159 @@
+// bond_list.hpp first: it names ryushi::detail::TypedFieldArray as `detail::`, which a later
+// ryushi::neighbors::detail (neighbor_search.hpp) would shadow.
+#include "ryushi/neighbors/bond_list.hpp"
+#include "ryushi/structure/static_solid_scheme.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <set>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/kernels/weight.hpp"
+#include "ryushi/linsolve/solver_registry.hpp"
+#include "ryushi/structure/solid_boundary.hpp"
+#include "ryushi/structure/solid_recovery.hpp"
+#include "ryushi/structure/solid_system.hpp"
+
+namespace ryushi::structure {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+RotationDivergenceForm form_of(const std::string& s) {
+  if (s == "mps") return RotationDivergenceForm::mps;
+  if (s == "corrected") return RotationDivergenceForm::corrected;
+  return RotationDivergenceForm::quadratic;
+}
+
+}  // namespace
+
+template <int dim>
+void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
+  using B = SolidBlock<dim>;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto& store = ctx.particles;
+  const Index n = store.local_count();
+  const auto& kind = store.template get<ryushi::field::ParticleKind>();
+  const auto& body = store.template get<ryushi::field::Body>();
+
+  // Materials of the solid bodies.
+  std::vector<ElasticConstants> body_constants(spec_.bodies.size());
+  std::vector<Real> body_density(spec_.bodies.size(), 0.0);
+  for (std::size_t b = 0; b < spec_.bodies.size(); ++b)
+    if (spec_.bodies[b].kind == Kind::solid) {
+      const io::MaterialSpec* m = spec_.find_material(spec_.bodies[b].material);
+      if (!m || m->model != "elastic")
+        throw InputError(fmt::format("{}: body '{}': solver 'static_solid' needs an elastic material",
+                                     spec_.file, spec_.bodies[b].name));
+      body_constants[b] = elastic_constants<dim>(*m);
+      body_density[b] = m->density;
+    }
+  std::vector<const ElasticConstants*> material(static_cast<std::size_t>(n), nullptr);
+  std::vector<Real> density(static_cast<std::size_t>(n), 0.0);
+  std::vector<bool> in_system(static_cast<std::size_t>(n), false);
+  std::set<int> solid_bodies;
+  for (Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (kind[k] != Kind::solid) continue;
+    const auto b = static_cast<std::size_t>(body[k]);
+    material[k] = &body_constants[b];
+    density[k] = body_density[b];
+    in_system[k] = true;
+    solid_bodies.insert(body[k]);
+  }
+  if (solid_bodies.empty())
+    throw InputError(fmt::format("{}: key 'simulation.solver': 'static_solid' needs at least one body of kind 'solid'", spec_.file));
+
+  // 1. Bonds within re between solid particles of the same body.
+  ctx.update_neighbors();
+  const Real re = ctx.laplacian.re;
+  const auto x = ctx.positions();
+  auto bonds = neighbors::BondList<dim>::from_neighbors(ctx.neighbors, x, [&](Index i, Index j) {
+    const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+    return in_system[a] && in_system[b] && body[a] == body[b] && (x[b] - x[a]).squaredNorm() < re * re;
+  });
+
+  // 2. Loads and constraints; every solid body must be held.
+  const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, density, ctx.l0);
+  for (const int b : solid_bodies) {
+    bool held = false;
+    for (Index i = 0; i < n && !held; ++i)
+      held = body[static_cast<std::size_t>(i)] == b && loads.fixed[static_cast<std::size_t>(i)] != 0;
+    if (!held)
+      throw InputError(fmt::format("{}: body '{}' is not held against rigid motion: prescribe a "
+                                   "displacement on some of its particles ([boundary.NAME] type = "
+                                   "\"displacement\")", spec_.file, spec_.bodies[static_cast<std::size_t>(b)].name));
+  }
+
+  // 3. Assembly and solve.
+  SolidSystemInput<dim> in;
+  in.x = x;
+  in.bonds = &bonds;
+  in.unknown = number_unknowns(in_system);
+  in.mu.assign(static_cast<std::size_t>(n), 0.0);
+  in.lambda.assign(static_cast<std::size_t>(n), 0.0);
+  for (Index i = 0; i < n; ++i)
+    if (const auto* c = material[static_cast<std::size_t>(i)]) {
+      in.mu[static_cast<std::size_t>(i)] = c->mu;
+      in.lambda[static_cast<std::size_t>(i)] = c->lambda;
+    }
+  in.body_force = loads.body_force;
+  in.fixed = loads.fixed;
+  in.fixed_value = loads.fixed_value;
+  in.re = re;
+  in.n0 = ctx.laplacian.lattice.n0;
+  in.form = form_of(spec_.static_solid.gradient);
+  const SolidSystem sys = assemble_solid_system<dim>(in);
+  stats_["assembly_seconds"] = seconds_since(t0);
+
+  std::string names;
+  for (const int b : solid_bodies) names += (names.empty() ? "'" : ", '") + spec_.bodies[static_cast<std::size_t>(b)].name + "'";
+  linsolve::SolverParams params;
+  params.type = spec_.static_solid.linear_solver;
+  params.tolerance = spec_.static_solid.tolerance;
+  params.max_iterations = spec_.static_solid.max_iterations;
+  params.system_name = "static solid " + names;
+  auto solver = linsolve::make_linear_solver(params);
+  DenseVector v;
+  linsolve::SolveReport report;
+  try {
+    solver->set_operator(sys.matrix);
+    report = solver->solve(sys.rhs, v);
+    linsolve::require_converged(report, params.system_name);
+  } catch (const SolverError& e) {
+    throw SolverError(std::string(e.what()) +
+                      " (a singular system usually means a body is not held against rigid motion: "
+                      "prescribe enough displacement components to stop every translation and rotation)");
+  }
+
+  // 4. Fields.
+  auto& u = store.template add<ryushi::field::Displacement>();
+  auto& rot = store.template add<ryushi::field::Rotation>();
+  auto& div = store.template add<ryushi::field::Divergence>();
+  for (std::size_t k = 0; k < sys.particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(sys.particle_of[k]);
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) u[i][a] = v[o + B::u(a)];
+    if constexpr (dim == 2) rot[i] = v[o + B::rotation(0)];
+    else for (int c = 0; c < 3; ++c) rot[i][c] = v[o + B::rotation(c)];
+    div[i] = v[o + B::divergence];
+  }
+  recover_stress<dim>(store, bonds, material, re);
+
+  stats_["unknowns"] = static_cast<double>(sys.matrix.rows());
+  stats_["non_zeros"] = static_cast<double>(sys.matrix.nonZeros());
+  stats_["bonds"] = static_cast<double>(bonds.bond_count());
+  stats_["solve_seconds"] = report.setup_seconds + report.solve_seconds;
+  stats_["iterations"] = report.iterations;
+  stats_["residual"] = report.residual;
+  for (const auto& [name, count] : loads.selected) stats_["boundary_particles." + name] = count;
+}
+
+template class StaticSolidScheme<2>;
+template class StaticSolidScheme<3>;
+
+}  // namespace ryushi::structure

@@ -1,0 +1,89 @@
+#pragma once
+// The seed's cantilever on the node lattice (17 x 9 particles for L = 16 l0, D = 8 l0) with
+// `clamp_columns` extra columns at x = -l0, -2 l0, ... carrying the exact Timoshenko
+// displacement, parabolic shear traction at x = L; solved with Eigen's SparseLU.
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "ryushi/kernels/lattice_constants.hpp"
+#include "ryushi/structure/elastic_constants.hpp"
+#include "ryushi/structure/exact_solutions.hpp"
+#include "ryushi/structure/solid_system.hpp"
+#include "ryushi/structure/traction_load.hpp"
+
+namespace ryushi::structure::test {
+
+struct CantileverResult {
+  Real tip = 0, tip_exact = 0;
+  Real l2_error = 0;  ///< relative, over the beam particles (x >= 0)
+  Index beam_particles = 0, clamp_particles = 0;
+};
+
+/// Beam [0, length] x [-depth/2, depth/2] on a square lattice of nx columns (l0 = length/(nx-1)).
+inline CantileverResult solve_cantilever(Real re_over_l0 = 3.0, int clamp_columns = 3,
+                                         bool prescribe_face = false, Real length = 24, Real depth = 12,
+                                         int nx = 17,
+                                         RotationDivergenceForm form = RotationDivergenceForm::quadratic,
+                                         Real surface_margin = 0) {
+  const Real l0 = length / (nx - 1);
+  const int ny = static_cast<int>(std::lround(depth / l0)) + 1;
+  const TimoshenkoBeam beam{1000, length, depth + 2 * surface_margin * l0, 3e7, 0.3, false};
+  std::vector<Vec<2>> x;
+  for (int ix = -clamp_columns; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy) x.emplace_back(ix * l0, -depth / 2 + iy * l0);
+  const Index n = static_cast<Index>(x.size());
+  const Real re = re_over_l0 * l0;
+  auto bonds = neighbors::BondList<2>::from_positions(x, re);
+  SolidSystemInput<2> in;
+  in.x = x;
+  in.bonds = &bonds;
+  in.unknown = number_unknowns(std::vector<bool>(static_cast<std::size_t>(n), true));
+  const auto c = elastic_constants<2>(3e7, 0.3, false);
+  in.mu.assign(static_cast<std::size_t>(n), c.mu);
+  in.lambda.assign(static_cast<std::size_t>(n), c.lambda);
+  in.body_force.assign(static_cast<std::size_t>(n), Vec<2>::Zero());
+  in.fixed.assign(static_cast<std::size_t>(n), 0);
+  in.fixed_value.assign(static_cast<std::size_t>(n), Vec<2>::Zero());
+  in.re = re;
+  in.form = form;
+  in.n0 = kernels::lattice_constants<2>(re_over_l0, l0).n0;
+  CantileverResult res;
+  std::vector<Index> tip_face;
+  for (Index i = 0; i < n; ++i) {
+    const Real xi = x[static_cast<std::size_t>(i)].x();
+    if (xi < -1e-9 * l0 || (prescribe_face && xi < 1e-9 * l0)) {
+      in.fixed[static_cast<std::size_t>(i)] = 3;
+      in.fixed_value[static_cast<std::size_t>(i)] = beam.displacement(x[static_cast<std::size_t>(i)]);
+    }
+    if (xi < -1e-9 * l0) ++res.clamp_particles; else ++res.beam_particles;
+    if (std::abs(xi - length) < 1e-9 * l0) tip_face.push_back(i);
+  }
+  const auto forces = traction_forces<2>(x, tip_face, Vec<2>(1, 0), l0, [&](const Vec<2>& p) {
+    const auto s = beam.stress(p);
+    return Vec<2>(s[0], s[2]);  // sigma . (1, 0)
+  }, surface_margin * l0);
+  for (std::size_t k = 0; k < tip_face.size(); ++k)
+    in.body_force[static_cast<std::size_t>(tip_face[k])] = forces[k] / (l0 * l0);
+  const auto sys = assemble_solid_system<2>(in);
+  Eigen::SparseLU<Eigen::SparseMatrix<Real>> lu;
+  lu.compute(Eigen::SparseMatrix<Real>(sys.matrix));
+  const DenseVector v = lu.solve(sys.rhs);
+  Real e2 = 0, u2 = 0;
+  for (Index i = 0; i < n; ++i) {
+    const auto& xi = x[static_cast<std::size_t>(i)];
+    const Vec<2> u(v[4 * i], v[4 * i + 1]);
+    if (xi.x() >= -1e-9 * l0) {
+      e2 += (u - beam.displacement(xi)).squaredNorm();
+      u2 += beam.displacement(xi).squaredNorm();
+    }
+    if (std::abs(xi.x() - length) < 1e-9 * l0 && std::abs(xi.y()) < 1e-9 * l0) res.tip = u.y();
+  }
+  res.tip_exact = beam.tip_deflection();
+  res.l2_error = std::sqrt(e2 / u2);
+  return res;
+}
+
+}  // namespace ryushi::structure::test

@@ -1,0 +1,133 @@
+// Solver "static_solid" through a case file: patch test, rigid-motion errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "ryushi/case/simulation.hpp"
+#include "ryushi/core/error.hpp"
+#include "ryushi/io/case_reader.hpp"
+
+namespace ryushi::structure {
+namespace {
+
+std::string block_case(const std::string& boundaries) {
+  return R"(
+[simulation]
+dimension = 2
+solver = "static_solid"
+particle_spacing = 0.1
+domain_min = [-1.0, -1.0]
+domain_max = [2.0, 2.0]
+[mps]
+re_laplacian = 3.0
+[output]
+picture = false
+[materials.steel]
+model = "elastic"
+density = 7800.0
+young = 2.0e11
+poisson = 0.3
+[bodies.block]
+kind = "solid"
+material = "steel"
+lattice_offset = [0.0, 0.0]
+shape = { type = "rectangle", min = [0.0, 0.0], max = [1.0, 0.6] }
+)" + boundaries;
+}
+
+io::RunSummary run_case(const std::string& text, const std::string& name) {
+  const auto spec = io::parse_case(text, name + ".toml", {});
+  auto sim = cases::make_simulation(spec);
+  std::ostringstream log;
+  cases::RunOptions options;
+  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_structure_" + name);
+  options.progress = false;
+  options.log = &log;
+  return sim->run(options).summary;
+}
+
+TEST(StaticSolidScheme, UnheldBodyIsAnInputErrorNamingIt) {
+  try {
+    run_case(block_case(""), "unheld");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("body 'block' is not held against rigid motion"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(StaticSolidScheme, PartlyHeldBodyIsASingularSystemError) {
+  // u_x = 0 on the left face only: the body may still translate in y.
+  const std::string bc = R"(
+[boundary.left]
+type = "displacement"
+components = "x"
+region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65] } }
+)";
+  try {
+    run_case(block_case(bc), "partly_held");
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("rigid motion"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StaticSolidScheme, SummaryHasSolverStatistics) {
+  const std::string bc = R"(
+[boundary.left]
+type = "displacement"
+region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65] } }
+[boundary.pull]
+type = "traction"
+normal = [1.0, 0.0]
+value = [1.0e6, 0.0]
+region = { shape = { type = "rectangle", min = [0.95, -0.05], max = [1.05, 0.65] } }
+)";
+  const auto s = run_case(block_case(bc), "stats");
+  EXPECT_EQ(s.statistics.at("unknowns"), 11 * 7 * 4);
+  EXPECT_GT(s.statistics.at("non_zeros"), 0);
+  EXPECT_LT(s.statistics.at("residual"), 1e-10);
+  EXPECT_EQ(s.statistics.at("boundary_particles.pull"), 7);
+}
+
+TEST(StaticSolidScheme, Runs3DBlockUnderTractionAndGravity) {
+  const std::string text = R"(
+[simulation]
+dimension = 3
+solver = "static_solid"
+particle_spacing = 0.1
+domain_min = [-1.0, -1.0, -1.0]
+domain_max = [2.0, 2.0, 2.0]
+gravity = [0.0, 0.0, -9.81]
+[mps]
+re_laplacian = 2.1
+[output]
+picture = false
+[materials.steel]
+model = "elastic"
+density = 7800.0
+young = 2.0e11
+poisson = 0.3
+[bodies.block]
+kind = "solid"
+material = "steel"
+lattice_offset = [0.0, 0.0, 0.0]
+shape = { type = "box", min = [0.0, 0.0, 0.0], max = [0.5, 0.3, 0.3] }
+[boundary.left]
+type = "displacement"
+region = { shape = { type = "box", min = [-0.05, -0.05, -0.05], max = [0.05, 0.35, 0.35] } }
+[boundary.pull]
+type = "traction"
+normal = [1.0, 0.0, 0.0]
+value = [1.0e6, 0.0, 0.0]
+region = { shape = { type = "box", min = [0.45, -0.05, -0.05], max = [0.55, 0.35, 0.35] } }
+)";
+  const auto s = run_case(text, "block3d");
+  EXPECT_EQ(s.statistics.at("unknowns"), 6 * 4 * 4 * 7);
+  EXPECT_LT(s.statistics.at("residual"), 1e-10);
+  EXPECT_EQ(s.statistics.at("boundary_particles.pull"), 16);
+}
+
+}  // namespace
+}  // namespace ryushi::structure
