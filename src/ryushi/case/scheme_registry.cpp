@@ -1,7 +1,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "ryushi/neighbors/bond_list.hpp"  // before context.hpp (see static_solid_scheme.cpp)
 #include "ryushi/case/scheme_particles_only.hpp"
 #include "ryushi/case/time_scheme.hpp"
 #include "ryushi/core/error.hpp"

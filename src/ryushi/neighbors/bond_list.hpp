@@ -84,7 +84,7 @@ class BondList {
   template <class Tag>
   std::vector<value_t<Tag>>& add() {
     if (auto* f = find(typeid(Tag))) return typed<Tag>(*f).values;
-    auto f = std::make_unique<detail::TypedFieldArray<Tag, value_t<Tag>>>();
+    auto f = std::make_unique<::ryushi::detail::TypedFieldArray<Tag, value_t<Tag>>>();
     f->resize(ends_.size());
     auto& values = f->values;
     fields_.push_back(std::move(f));
@@ -115,8 +115,8 @@ class BondList {
   FieldArray* find(std::type_index t) const;
   FieldArray& require(std::type_index t, std::string_view label);
   template <class Tag>
-  static detail::TypedFieldArray<Tag, value_t<Tag>>& typed(FieldArray& f) {
-    return static_cast<detail::TypedFieldArray<Tag, value_t<Tag>>&>(f);
+  static ::ryushi::detail::TypedFieldArray<Tag, value_t<Tag>>& typed(FieldArray& f) {
+    return static_cast<::ryushi::detail::TypedFieldArray<Tag, value_t<Tag>>&>(f);
   }
 
   std::vector<Pair> ends_;      ///< bond -> (i, j), i < j, sorted

@@ -1,6 +1,3 @@
-// bond_list.hpp first: it names ryushi::detail::TypedFieldArray as `detail::`, which a later
-// ryushi::neighbors::detail (neighbor_search.hpp) would shadow.
-#include "ryushi/neighbors/bond_list.hpp"
 #include "ryushi/structure/static_solid_scheme.hpp"
 
 #include <fmt/format.h>
