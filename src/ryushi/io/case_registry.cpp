@@ -6,6 +6,20 @@ namespace {
 using V = KeySchema::Value;
 /// N/m: a 2D load per unit thickness.
 constexpr Dimension force_per_length{{1, 0, -2, 0}};
+
+/// `keys` followed by the keys of an exact-solution function (`function` and its parameters),
+/// shared by prescribed displacements and tractions.
+std::vector<KeySchema> with_function_keys(std::vector<KeySchema> keys) {
+  const std::vector<KeySchema> function_keys = {
+      {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
+      {"load", V::number, force_per_length, false, {}, ""},
+      {"length", V::number, dims::length, false, {}, ""},
+      {"depth", V::number, dims::length, false, {}, ""},
+      {"stress", V::number, dims::pressure, false, {}, ""},
+      {"radius", V::number, dims::length, false, {}, ""}};
+  keys.insert(keys.end(), function_keys.begin(), function_keys.end());
+  return keys;
+}
 }  // namespace
 
 const std::vector<TypeSchema>& boundary_types() {
@@ -14,24 +28,13 @@ const std::vector<TypeSchema>& boundary_types() {
       {"initial_velocity", {{"value", V::vector, dims::velocity, true, {}, ""}}},
       // Static solid: prescribed displacement (constant or an exact solution) on the region.
       {"displacement",
-       {{"value", V::vector, dims::length, false, {}, ""},
-        {"components", V::string, dims::none, false, {"all", "x", "y", "z", "xy", "xz", "yz"}, "all"},
-        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
-        {"load", V::number, force_per_length, false, {}, ""},
-        {"length", V::number, dims::length, false, {}, ""},
-        {"depth", V::number, dims::length, false, {}, ""},
-        {"stress", V::number, dims::pressure, false, {}, ""},
-        {"radius", V::number, dims::length, false, {}, ""}}},
+       with_function_keys(
+           {{"value", V::vector, dims::length, false, {}, ""},
+            {"components", V::string, dims::none, false, {"all", "x", "y", "z", "xy", "xz", "yz"}, "all"}})},
       // Static solid: traction (force per area) on a flat face with outward normal.
       {"traction",
-       {{"normal", V::vector, dims::none, true, {}, ""},
-        {"value", V::vector, dims::pressure, false, {}, ""},
-        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
-        {"load", V::number, force_per_length, false, {}, ""},
-        {"length", V::number, dims::length, false, {}, ""},
-        {"depth", V::number, dims::length, false, {}, ""},
-        {"stress", V::number, dims::pressure, false, {}, ""},
-        {"radius", V::number, dims::length, false, {}, ""}}},
+       with_function_keys({{"normal", V::vector, dims::none, true, {}, ""},
+                           {"value", V::vector, dims::pressure, false, {}, ""}})},
   };
   return types;
 }

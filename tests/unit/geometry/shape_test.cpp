@@ -6,23 +6,14 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/geometry/polygon.hpp"
+#include "unit/geometry/test_support.hpp"
 
 namespace ryushi::geometry {
 namespace {
 
 io::SourceRef where() { return {"case.toml", 12, "bodies.block.shape"}; }
 
-// The message of the InputError `f` throws (fails the test if it throws nothing).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return {};
-}
+using test::input_error;
 
 const io::PolygonShape l_shape{{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}};
 
