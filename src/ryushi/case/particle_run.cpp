@@ -23,9 +23,8 @@ template <int dim>
 Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
   const Real l0 = spec.simulation.particle_spacing;
   const auto& m = spec.mps;
-  const Real re_max = l0 * std::max({m.re_number_density, m.re_gradient, m.re_laplacian});
   return Context<dim>{std::move(particles),
-                      neighbors::NeighborSearch<dim>(domain_box<dim>(spec), re_max),
+                      neighbors::NeighborSearch<dim>(domain_box<dim>(spec), neighbor_radius(spec)),
                       {},
                       l0,
                       make_radius<dim>(m.re_number_density, l0),

@@ -63,6 +63,11 @@ void apply_initial_conditions(const io::CaseSpec& spec, ParticleStore<dim>& stor
 
 }  // namespace
 
+Real neighbor_radius(const io::CaseSpec& spec) {
+  const auto& m = spec.mps;
+  return spec.simulation.particle_spacing * std::max({m.re_number_density, m.re_gradient, m.re_laplacian});
+}
+
 template <int dim>
 neighbors::DomainBox<dim> domain_box(const io::CaseSpec& spec) {
   return {to_vec<dim>(spec.simulation.domain_min, "simulation.domain_min"),
@@ -83,9 +88,8 @@ ParticleSetup<dim> build_particles(const io::CaseSpec& spec) {
 
   const auto& x = setup.particles.template get<field::Position>();
   const auto box = domain_box<dim>(spec);
-  const Real cell = spec.simulation.particle_spacing *
-                    std::max({spec.mps.re_number_density, spec.mps.re_gradient, spec.mps.re_laplacian});
-  const auto order = neighbors::spatial_order<dim>(std::span<const Vec<dim>>(x.data(), x.size()), box, cell);
+  const auto order =
+      neighbors::spatial_order<dim>(std::span<const Vec<dim>>(x.data(), x.size()), box, neighbor_radius(spec));
   setup.particles.permute(order);
   return setup;
 }

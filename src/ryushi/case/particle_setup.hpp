@@ -20,6 +20,11 @@ struct ParticleSetup {
 template <int dim>
 neighbors::DomainBox<dim> domain_box(const io::CaseSpec& spec);
 
+/// The neighbour-search radius of a case: the largest MPS radius, in metres. The spatial order
+/// of build_particles uses cells of this size, the neighbour search's own grid, so the search
+/// takes its fast (already sorted) path.
+Real neighbor_radius(const io::CaseSpec& spec);
+
 /// Throws InputError naming the body (and file/line) when bodies overlap (two particles of
 /// different bodies closer than half a spacing), a particle lies outside the domain, or a body
 /// generates no particle.

@@ -120,28 +120,29 @@ std::vector<std::string> body_names(const CaseSpec& spec) {
   return names;
 }
 
-BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec) {
-  BoundarySpec b;
-  b.name = name;
-  b.source = t.ref();
-  b.type = t.required_choice("type", type_names(boundary_types()));
+/// The keys every [boundary.NAME] and [probes.NAME] table has: `type` (one of `types`), `region`,
+/// and the type's own keys from the registry.
+template <class Spec>
+Spec read_typed_entry(const std::string& name, TableReader& t, const CaseSpec& spec,
+                      const std::vector<TypeSchema>& types) {
+  Spec e;
+  e.name = name;
+  e.source = t.ref();
+  e.type = t.required_choice("type", type_names(types));
   TableReader region = t.required_table("region");
-  b.region = read_region(region, spec.simulation.dimension, body_names(spec));
-  read_typed_keys(t, *find_type(boundary_types(), b.type), spec.simulation.dimension, b.values,
-                  b.options);
+  e.region = read_region(region, spec.simulation.dimension, body_names(spec));
+  read_typed_keys(t, *find_type(types, e.type), spec.simulation.dimension, e.values, e.options);
+  return e;
+}
+
+BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec) {
+  BoundarySpec b = read_typed_entry<BoundarySpec>(name, t, spec, boundary_types());
   t.finish();
   return b;
 }
 
 ProbeSpec read_probe(const std::string& name, TableReader& t, const CaseSpec& spec) {
-  ProbeSpec p;
-  p.name = name;
-  p.source = t.ref();
-  p.type = t.required_choice("type", type_names(probe_types()));
-  TableReader region = t.required_table("region");
-  p.region = read_region(region, spec.simulation.dimension, body_names(spec));
-  read_typed_keys(t, *find_type(probe_types(), p.type), spec.simulation.dimension, p.values,
-                  p.options);
+  ProbeSpec p = read_typed_entry<ProbeSpec>(name, t, spec, probe_types());
   if (auto f = p.options.find("field"); f != p.options.end()) p.field = f->second;
   if (auto s = p.options.find("statistic"); s != p.options.end()) p.statistic = s->second;
   t.finish();
