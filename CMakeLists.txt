@@ -46,6 +46,24 @@ if(UMFPACK_LIBRARY AND UMFPACK_INCLUDE_DIR)
 else()
   message(STATUS "UMFPACK not found: linear solver 'umfpack' disabled")
 endif()
+# Optional: hypre BoomerAMG for the "gmres_amg", "bicgstab_amg", "cg_amg" linear solvers (Debian
+# libhypre-dev, which brings OpenMPI; used sequentially, no mpirun needed).
+option(RYUSHI_WITH_HYPRE "Use hypre for the AMG linear solvers if it is found" ON)
+if(RYUSHI_WITH_HYPRE)
+  find_library(HYPRE_LIBRARY HYPRE)
+  find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API of MPI only
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(RYUSHI_WITH_HYPRE AND HYPRE_LIBRARY AND HYPRE_INCLUDE_DIR AND MPI_CXX_FOUND)
+  # Only hypre_amg.cpp sees hypre and MPI headers (the rest of the library keeps its flags).
+  set_source_files_properties(src/ryushi/linsolve/hypre_amg.cpp PROPERTIES
+    COMPILE_DEFINITIONS RYUSHI_HAVE_HYPRE
+    INCLUDE_DIRECTORIES "${HYPRE_INCLUDE_DIR};${MPI_CXX_INCLUDE_DIRS}")
+  target_link_libraries(ryushi_lib PUBLIC ${HYPRE_LIBRARY} ${MPI_CXX_LIBRARIES})
+else()
+  message(STATUS "hypre (or MPI) not found: linear solvers 'gmres_amg', 'bicgstab_amg', 'cg_amg' disabled")
+endif()
 
 add_executable(ryushi apps/ryushi/main.cpp)
 target_link_libraries(ryushi PRIVATE ryushi_lib CLI11::CLI11)

@@ -5,3 +5,8 @@ foreach(name bench_neighbors bench_operators bench_stream bench_linsolve)
   target_link_libraries(${name} PRIVATE ryushi_lib benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+# One timed static-solid solve per run (no Google Benchmark loop: one case is seconds to a
+# minute); bench/solid_scaling.sh drives it over sizes and solvers.
+add_executable(bench_solid bench_solid.cpp)
+target_link_libraries(bench_solid PRIVATE ryushi_lib)

@@ -4,6 +4,7 @@
 #include "ryushi/case/scheme_particles_only.hpp"
 #include "ryushi/case/time_scheme.hpp"
 #include "ryushi/core/error.hpp"
+#include "ryushi/fluid/mps_fluid_scheme.hpp"
 #include "ryushi/structure/static_solid_scheme.hpp"
 
 namespace ryushi::cases {
@@ -13,6 +14,7 @@ template <int dim>
 std::map<std::string, SchemeFactory<dim>> register_builtin_schemes() {
   std::map<std::string, SchemeFactory<dim>> r;
   r["none"] = [](const io::CaseSpec& s) { return std::make_unique<ParticlesOnlyScheme<dim>>(s); };
+  r["mps_fluid"] = [](const io::CaseSpec& s) { return std::make_unique<fluid::MpsFluidScheme<dim>>(s); };
   r["static_solid"] = [](const io::CaseSpec& s) { return std::make_unique<structure::StaticSolidScheme<dim>>(s); };
   return r;
 }

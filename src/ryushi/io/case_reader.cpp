@@ -85,6 +85,39 @@ StaticSolidSpec read_static_solid(TableReader& t) {
   s.max_iterations = t.optional<int>("max_iterations", s.max_iterations);
   t.check(s.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.max_iterations));
   s.gradient = t.optional_choice("gradient", {"mps", "corrected", "quadratic"}, s.gradient);
+  s.surface = t.optional_choice("surface", {"springs", "traction"}, s.surface);
+  s.eliminate = t.optional<bool>("eliminate", s.eliminate);
+  t.finish();
+  return s;
+}
+
+MpsFluidSpec read_mps_fluid(TableReader& t) {
+  MpsFluidSpec s;
+  s.source = t.ref();
+  s.pressure_source = t.optional_choice("pressure_source", {"number_density", "mixed"}, s.pressure_source);
+  s.relaxation = t.optional_quantity("relaxation", dims::none, s.relaxation);
+  t.check(s.relaxation >= 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in [0, 1] (got {})", s.relaxation));
+  s.source_relaxation = t.optional_quantity("source_relaxation", dims::none, s.source_relaxation);
+  t.check(s.source_relaxation > 0 && s.source_relaxation <= 1, "source_relaxation",
+          fmt::format("must be in (0, 1] (got {})", s.source_relaxation));
+  s.compressibility = t.optional_quantity("compressibility", dims::pressure.pow(-1), s.compressibility);
+  t.check(s.compressibility >= 0, "compressibility", fmt::format("must be >= 0 (got {})", s.compressibility));
+  s.clamp_negative_pressure = t.optional<bool>("clamp_negative_pressure", s.clamp_negative_pressure);
+  s.collision_distance = t.optional_quantity("collision_distance", dims::none, s.collision_distance);
+  t.check(s.collision_distance >= 0 && s.collision_distance < 1, "collision_distance",
+          fmt::format("must be in [0, 1) (in units of particle_spacing; got {})", s.collision_distance));
+  s.restitution = t.optional_quantity("restitution", dims::none, s.restitution);
+  t.check(s.restitution >= 0 && s.restitution <= 1, "restitution", fmt::format("must be in [0, 1] (got {})", s.restitution));
+  s.courant = t.optional_quantity("courant", dims::none, s.courant);
+  t.check(s.courant > 0 && s.courant <= 1, "courant", fmt::format("must be in (0, 1] (got {})", s.courant));
+  s.diffusion_number = t.optional_quantity("diffusion_number", dims::none, s.diffusion_number);
+  t.check(s.diffusion_number > 0 && s.diffusion_number <= 1, "diffusion_number",
+          fmt::format("must be in (0, 1] (got {})", s.diffusion_number));
+  s.linear_solver = t.optional_choice("linear_solver", linsolve::builtin_solver_names(), s.linear_solver);
+  s.tolerance = t.optional_quantity("tolerance", dims::none, s.tolerance);
+  t.check(s.tolerance > 0 && s.tolerance < 1, "tolerance", fmt::format("must be in (0, 1) (got {})", s.tolerance));
+  s.max_iterations = t.optional<int>("max_iterations", s.max_iterations);
+  t.check(s.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.max_iterations));
   t.finish();
   return s;
 }
@@ -165,7 +198,7 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   TableReader top(root, "", context, 1);
   // The top-level tables first, so a misspelt one is reported before what it leaves missing.
   for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes",
-                           "static_solid"})
+                           "static_solid", "mps_fluid"})
     top.node(name);
   top.finish();
   const std::filesystem::path file(source_name);
@@ -181,6 +214,7 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   if (auto t = top.optional_table("mps")) spec.mps = read_mps(*t);
   if (auto t = top.optional_table("output")) spec.output = read_output(*t);
   if (auto t = top.optional_table("static_solid")) spec.static_solid = read_static_solid(*t);
+  if (auto t = top.optional_table("mps_fluid")) spec.mps_fluid = read_mps_fluid(*t);
   if (auto t = top.optional_table("materials"))
     for (auto& [name, m] : t->sub_tables()) {
       check_name(*t, name);

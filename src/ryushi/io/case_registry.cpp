@@ -31,9 +31,15 @@ const std::vector<TypeSchema>& boundary_types() {
        with_function_keys(
            {{"value", V::vector, dims::length, false, {}, ""},
             {"components", V::string, dims::none, false, {"all", "x", "y", "z", "xy", "xz", "yz"}, "all"}})},
-      // Static solid: traction (force per area) on a flat face with outward normal.
+      // Static solid: traction (force per area) on a face: a flat one with outward `normal`, or
+      // a curved one whose normal points to or away from `center` (`normal_from`, `axis` for a
+      // cylinder in 3D); `pressure` adds t = -p n.
       {"traction",
-       with_function_keys({{"normal", V::vector, dims::none, true, {}, ""},
+       with_function_keys({{"normal", V::vector, dims::none, false, {}, ""},
+                           {"normal_from", V::string, dims::none, false, {"radial_inward", "radial_outward"}, ""},
+                           {"center", V::vector, dims::length, false, {}, ""},
+                           {"axis", V::vector, dims::none, false, {}, ""},
+                           {"pressure", V::number, dims::pressure, false, {}, ""},
                            {"value", V::vector, dims::pressure, false, {}, ""}})},
   };
   return types;
@@ -51,7 +57,7 @@ const std::vector<TypeSchema>& probe_types() {
 }
 
 const std::vector<std::string>& solver_names() {
-  static const std::vector<std::string> names = {"none", "static_solid"};
+  static const std::vector<std::string> names = {"none", "static_solid", "mps_fluid"};
   return names;
 }
 

@@ -140,6 +140,25 @@ struct StaticSolidSpec {
   Real tolerance = 1e-10;                   ///< relative residual
   int max_iterations = 10000;               ///< iterative backends
   std::string gradient = "quadratic";       ///< rows (10): "mps" (the seed's), "corrected", "quadratic"
+  std::string surface = "traction";         ///< near-surface rows: "springs" (the seed's), "traction"
+  bool eliminate = false;                   ///< solve the displacement-only system (R, D eliminated)
+  SourceRef source;
+};
+
+/// [mps_fluid]: settings of solver "mps_fluid" (fluid/mps_fluid_scheme.hpp, docs/case-format.md).
+struct MpsFluidSpec {
+  std::string pressure_source = "number_density";  ///< "number_density" or "mixed"
+  Real relaxation = 0.05;          ///< gamma of the mixed source, [0, 1]
+  Real source_relaxation = 0.2;    ///< factor on the number_density source, (0, 1]
+  Real compressibility = 0;        ///< Pa^-1: alpha rho/dt^2 added to the PPE diagonal
+  bool clamp_negative_pressure = true;  ///< negative solved pressures set to 0
+  Real collision_distance = 0.5;   ///< in units of l0: pairs closer than this collide
+  Real restitution = 0.2;          ///< coefficient of the collision model, [0, 1]
+  Real courant = 0.2;              ///< dt <= courant l0 / u_max (simulation.time_step = 0)
+  Real diffusion_number = 0.2;     ///< dt <= diffusion_number l0^2 / nu
+  std::string linear_solver = "cg_ic";  ///< linsolve backend of the pressure solve
+  Real tolerance = 1e-9;           ///< relative residual of the pressure solve
+  int max_iterations = 2000;       ///< per pressure solve
   SourceRef source;
 };
 
@@ -153,6 +172,7 @@ struct CaseSpec {
   std::vector<BoundarySpec> boundaries;
   std::vector<ProbeSpec> probes;
   StaticSolidSpec static_solid;
+  MpsFluidSpec mps_fluid;
 
   const MaterialSpec* find_material(const std::string& name) const;
   const BodySpec* find_body(const std::string& name) const;

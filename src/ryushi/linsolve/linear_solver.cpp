@@ -69,6 +69,11 @@ void check_params(const SolverParams& p) {
   if (p.ilut_fill_factor < 1)
     bad("ilut_fill_factor", fmt::format("must be >= 1, got {}", p.ilut_fill_factor));
   if (p.gmres_restart < 1) bad("gmres_restart", fmt::format("must be >= 1, got {}", p.gmres_restart));
+  if (p.block_size < 1) bad("block_size", fmt::format("must be >= 1, got {}", p.block_size));
+  if (!(p.amg_strong_threshold >= 0 && p.amg_strong_threshold < 1))
+    bad("amg_strong_threshold", fmt::format("must be in [0, 1), got {}", p.amg_strong_threshold));
+  if (p.amg_aggressive_levels < 0)
+    bad("amg_aggressive_levels", fmt::format("must be >= 0, got {}", p.amg_aggressive_levels));
 }
 
 }  // namespace ryushi::linsolve

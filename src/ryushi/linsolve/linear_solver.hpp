@@ -53,6 +53,16 @@ struct SolverParams {
   /// Iterative backends: start from the x passed to solve() when it has the right size
   /// (a warm start for time stepping); otherwise from x = 0.
   bool warm_start = false;
+  /// Unknowns per node, interleaved (row = node * block_size + component): the AMG backends
+  /// coarsen the components of a node together (hypre's systems AMG). 1: a scalar problem.
+  int block_size = 1;
+  /// BoomerAMG (gmres_amg, bicgstab_amg, cg_amg): strength threshold of the coarsening (in [0, 1);
+  /// 0.25 suits 2D, about 0.5 3D), levels coarsened aggressively (fewer, sparser coarse levels),
+  /// and nodal coarsening (the components of a node coarsened as one, by the Frobenius norm of
+  /// its block; only with block_size > 1) instead of the unknown-based systems approach.
+  Real amg_strong_threshold = 0.25;
+  int amg_aggressive_levels = 0;
+  bool amg_nodal = false;
 };
 
 class LinearSolver {

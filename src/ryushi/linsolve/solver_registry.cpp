@@ -7,6 +7,7 @@
 #include "ryushi/linsolve/bicgstab_ilut.hpp"
 #include "ryushi/linsolve/cg_ic.hpp"
 #include "ryushi/linsolve/gmres_ilut.hpp"
+#include "ryushi/linsolve/hypre_amg.hpp"
 #include "ryushi/linsolve/sparse_lu.hpp"
 #include "ryushi/linsolve/umfpack.hpp"
 
@@ -38,6 +39,9 @@ void register_builtin_solvers(SolverRegistry& r) {
   r.add("bicgstab_ilut", make_bicgstab_ilut);
   r.add("gmres_ilut", make_gmres_ilut);
   r.add("cg_ic", make_cg_ic);
+  r.add("gmres_amg", make_gmres_amg);
+  r.add("bicgstab_amg", make_bicgstab_amg);
+  r.add("cg_amg", make_cg_amg);
 }
 
 std::vector<std::string> builtin_solver_names() {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <span>
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/geometry/region.hpp"
@@ -82,6 +83,72 @@ std::uint8_t component_mask(const io::BoundarySpec& b, int dim) {
   return m;
 }
 
+/// The outward normal of a traction boundary at x: the flat face's `normal`, or radial about
+/// `center` (about the line through `center` along `axis` if given).
+template <int dim>
+std::function<Vec<dim>(const Vec<dim>&)> face_normal(const io::BoundarySpec& b) {
+  const bool flat = b.values.count("normal") > 0;
+  const std::string from = option(b, "normal_from", "");
+  if (flat == !from.empty())
+    throw InputError(fmt::format("{}: give exactly one of 'normal' (a flat face) and 'normal_from' "
+                                 "(a curved one)", where(b, flat ? "normal_from" : "normal")));
+  if (flat) {
+    for (const char* k : {"center", "axis"})
+      if (b.values.count(k)) throw InputError(fmt::format("{}: a key of 'normal_from'", where(b, k)));
+    const Vec<dim> normal = vector<dim>(b, "normal");
+    if (!(normal.norm() > 0)) throw InputError(fmt::format("{}: must not be zero", where(b, "normal")));
+    return [nn = Vec<dim>(normal.normalized())](const Vec<dim>&) { return nn; };
+  }
+  if (!b.values.count("center")) throw InputError(fmt::format("{}: missing (required by 'normal_from')", where(b, "center")));
+  const Vec<dim> center = vector<dim>(b, "center");
+  Vec<dim> axis = vector<dim>(b, "axis");
+  if (b.values.count("axis") && !(axis.norm() > 0)) throw InputError(fmt::format("{}: must not be zero", where(b, "axis")));
+  if (axis.norm() > 0) axis.normalize();
+  const Real sign = from == "radial_outward" ? 1 : -1;
+  return [=](const Vec<dim>& p) {
+    Vec<dim> r = p - center;
+    r -= r.dot(axis) * axis;
+    const Real len = r.norm();
+    return len > 0 ? Vec<dim>(sign * r / len) : Vec<dim>(Vec<dim>::Zero());
+  };
+}
+
+/// Traction boundary b on the solid particles `sel`: pointwise traction and normal, and the
+/// particle forces of the springs treatment (flat faces: integrated over the tributary face,
+/// traction_load.hpp; curved faces: t(x_i) times the particle's face share l0^(dim-1)).
+template <int dim>
+void add_traction(const io::BoundarySpec& b, const std::vector<Index>& sel, std::span<const Vec<dim>> x,
+                  const std::optional<ExactField>& exact, Real l0, SolidLoads<dim>& loads) {
+  const auto normal_at = face_normal<dim>(b);
+  const Vec<dim> value = vector<dim>(b, "value");
+  const Real pressure = b.values.count("pressure") ? b.values.at("pressure").at(0) : 0;
+  TractionField<dim> t = [=](const Vec<dim>& p) { return Vec<dim>(value - pressure * normal_at(p)); };
+  if constexpr (dim == 2)
+    if (exact)
+      t = [=, stress = exact->stress](const Vec<2>& p) {
+        const PlaneStress s = stress(p);
+        const Vec<2> nn = normal_at(p);
+        return Vec<2>(Vec<2>(s[0] * nn.x() + s[2] * nn.y(), s[2] * nn.x() + s[1] * nn.y()) - pressure * nn);
+      };
+  const Real volume = std::pow(l0, dim);
+  std::vector<Vec<dim>> forces;
+  if (b.values.count("normal")) {
+    forces = traction_forces<dim>(x, sel, normal_at(x[static_cast<std::size_t>(sel.front())]), l0, t);
+  } else {
+    for (const Index i : sel) forces.push_back(t(x[static_cast<std::size_t>(i)]) * std::pow(l0, dim - 1));
+  }
+  for (std::size_t k = 0; k < sel.size(); ++k) {
+    const auto i = static_cast<std::size_t>(sel[k]);
+    const Vec<dim> nn = normal_at(x[i]);
+    if (!(nn.squaredNorm() > 0))
+      throw InputError(fmt::format("{}: particle {} lies on the centre (or axis) of 'normal_from'",
+                                   where(b, "center"), sel[k]));
+    loads.traction_force[i] += forces[k] / volume;
+    loads.traction_normal[i] += nn;
+    loads.traction[i] += t(x[i]);
+  }
+}
+
 }  // namespace
 
 template <int dim>
@@ -94,6 +161,9 @@ SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<
   loads.fixed.assign(static_cast<std::size_t>(n), 0);
   loads.fixed_value.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
   loads.body_force.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  loads.traction_force.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  loads.traction_normal.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  loads.traction.assign(static_cast<std::size_t>(n), Vec<dim>::Zero());
   Vec<dim> g = Vec<dim>::Zero();
   for (int a = 0; a < dim && a < static_cast<int>(spec.simulation.gravity.size()); ++a)
     g[a] = spec.simulation.gravity[static_cast<std::size_t>(a)];
@@ -129,22 +199,15 @@ SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<
     } else {
       if (b.options.count("components") && option(b, "components", "all") != "all")
         throw InputError(fmt::format("{}: a key of type 'displacement'", where(b, "components")));
-      const Vec<dim> normal = vector<dim>(b, "normal");
-      if (!(normal.norm() > 0)) throw InputError(fmt::format("{}: must not be zero", where(b, "normal")));
-      const Vec<dim> nn = normal.normalized();
-      const Vec<dim> value = vector<dim>(b, "value");
-      TractionField<dim> t = [value](const Vec<dim>&) { return value; };
-      if constexpr (dim == 2)
-        if (exact)
-          t = [stress = exact->stress, nn](const Vec<2>& p) {
-            const PlaneStress s = stress(p);
-            return Vec<2>(s[0] * nn.x() + s[2] * nn.y(), s[2] * nn.x() + s[1] * nn.y());
-          };
-      const std::span<const Vec<dim>> xs(x.data(), static_cast<std::size_t>(n));
-      const auto forces = traction_forces<dim>(xs, sel, nn, l0, t);
-      const Real volume = std::pow(l0, dim);
-      for (std::size_t k = 0; k < sel.size(); ++k)
-        loads.body_force[static_cast<std::size_t>(sel[k])] += forces[k] / volume;
+      add_traction<dim>(b, sel, std::span<const Vec<dim>>(x.data(), static_cast<std::size_t>(n)), exact, l0, loads);
+    }
+  }
+  for (Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Real norm = loads.traction_normal[k].norm();
+    if (norm > 0) {
+      loads.traction_normal[k] /= norm;
+      loads.traction[k] /= norm;
     }
   }
   return loads;

@@ -4,8 +4,12 @@
 //   type = "displacement"  prescribed u on the region's solid particles: `value` (m, default 0)
 //                          or `function` = "timoshenko" | "kirsch" (references.md 1.1, 2.2);
 //                          `components` = "all" | "x" | "y" | "z" | "xy" | "xz" | "yz".
-//   type = "traction"      traction t (Pa) on a flat face with outward `normal`: `value` or
-//                          `function` (t = sigma_exact . n); forces by traction_load.hpp.
+//   type = "traction"      traction t (Pa) on a face with outward normal n: a flat face (`normal`)
+//                          or a curved one, n radial to `center` (`normal_from` =
+//                          "radial_inward" | "radial_outward"; 3D: about the line through
+//                          `center` along `axis` if given); t = `value` or sigma_exact . n
+//                          (`function`), minus `pressure` n. Springs forces by
+//                          traction_load.hpp (flat) or t(x_i) l0^(dim-1) (curved).
 //
 // Function keys: timoshenko: load P (N/m), length L, depth D (m); E, nu and plane from the
 // material of the region's body. kirsch: stress (Pa), radius (m). Both are 2D only.
@@ -24,7 +28,15 @@ template <int dim>
 struct SolidLoads {
   std::vector<std::uint8_t> fixed;       ///< bit a: component a prescribed
   std::vector<Vec<dim>> fixed_value;     ///< m
-  std::vector<Vec<dim>> body_force;      ///< N/m^3 (gravity + tractions / l0^dim)
+  std::vector<Vec<dim>> body_force;      ///< N/m^3: gravity
+  /// Tractions for the surface treatment "springs": F_i / l0^dim (N/m^3), F_i the integral of
+  /// t over the particle's tributary face (traction_load.hpp).
+  std::vector<Vec<dim>> traction_force;
+  /// For "traction": the outward unit normal n and traction t (Pa) at the particle, zero where
+  /// no traction boundary acts. A particle on several traction faces (a corner) gets
+  /// n = N/|N|, t = T/|N| with N, T the sums of the faces' normals and tractions, so that
+  /// sigma n = t holds when sigma n_k = t_k holds on every face k.
+  std::vector<Vec<dim>> traction_normal, traction;
   std::map<std::string, Index> selected; ///< boundary name -> solid particles it acts on
 };
 

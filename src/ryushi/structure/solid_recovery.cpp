@@ -1,30 +1,37 @@
 #include "ryushi/structure/solid_recovery.hpp"
 
-#include <Eigen/LU>
 #include <cmath>
+#include <vector>
 
 #include "ryushi/core/parallel.hpp"
-#include "ryushi/kernels/weight.hpp"
+#include "ryushi/kernels/pair_radius.hpp"
+#include "ryushi/operators/local_fit.hpp"
 #include "ryushi/structure/solid_fields.hpp"
 
 namespace ryushi::structure {
 
 template <int dim>
 Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::span<const Vec<dim>> u,
-                                  const neighbors::BondList<dim>& bonds, Real re) {
+                                  const neighbors::BondList<dim>& bonds, Real re, std::span<const Real> radius) {
   const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
-  Tensor<dim> moment = Tensor<dim>::Zero(), du = Tensor<dim>::Zero();
   const auto ii = static_cast<std::size_t>(i);
+  auto radius_of = [&](std::size_t k) { return radius.empty() ? re : radius[k]; };
+  std::vector<Vec<dim>> dxs, dus;
+  std::vector<Real> ws;
   bonds.for_each_bond(i, [&](Index j, Index b) {
-    if (broken[static_cast<std::size_t>(b)]) return;
-    const Vec<dim> dx = x[static_cast<std::size_t>(j)] - x[ii];
-    const Real r2 = dx.squaredNorm(), w = kernels::weight(std::sqrt(r2), re);
-    moment += (w / r2) * dx * dx.transpose();
-    du += (w / r2) * (u[static_cast<std::size_t>(j)] - u[ii]) * dx.transpose();
+    const auto jj = static_cast<std::size_t>(j);
+    const Vec<dim> dx = x[jj] - x[ii];
+    dxs.push_back(dx);
+    dus.push_back(u[jj] - u[ii]);
+    ws.push_back(broken[static_cast<std::size_t>(b)] ? 0 : kernels::pair_weight(dx.norm(), radius_of(ii), radius_of(jj)));
   });
-  Eigen::FullPivLU<Tensor<dim>> lu(moment);
-  if (lu.rank() < dim) return Tensor<dim>::Zero();
-  return du * lu.inverse();
+  operators::LocalFitWeights<dim> fit;
+  if (!operators::quadratic_fit_weights<dim>(dxs, ws, radius_of(ii), fit) &&
+      !operators::linear_fit_weights<dim>(dxs, ws, fit))
+    return Tensor<dim>::Zero();
+  Tensor<dim> g = Tensor<dim>::Zero();
+  for (std::size_t k = 0; k < dxs.size(); ++k) g += dus[k] * fit.gradient[k].transpose();
+  return g;
 }
 
 template <int dim>
@@ -44,7 +51,8 @@ Real von_mises(const Tensor<3>& s) {
 
 template <int dim>
 void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
-                    const std::vector<const ElasticConstants*>& material, Real re) {
+                    const std::vector<const ElasticConstants*>& material, Real re,
+                    std::span<const Real> radius) {
   using namespace structure::field;
   const auto& xs = store.template get<ryushi::field::Position>();
   const auto& us = store.template get<ryushi::field::Displacement>();
@@ -72,7 +80,7 @@ void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& b
     const ElasticConstants* c = material[k];
     if (!c) return;
     deformed[k] = x[k] + u[k];
-    const Tensor<dim> g = displacement_gradient<dim>(i, x, u, bonds, re);
+    const Tensor<dim> g = displacement_gradient<dim>(i, x, u, bonds, re, radius);
     const Tensor<dim> e = (g + g.transpose()) / 2;
     const Tensor<3> s = hooke_stress<dim>(e, *c);
     exx[k] = e(0, 0); eyy[k] = e(1, 1); exy[k] = e(0, 1);
@@ -86,14 +94,14 @@ void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& b
 }
 
 template Tensor<2> displacement_gradient<2>(Index, std::span<const Vec<2>>, std::span<const Vec<2>>,
-                                            const neighbors::BondList<2>&, Real);
+                                            const neighbors::BondList<2>&, Real, std::span<const Real>);
 template Tensor<3> displacement_gradient<3>(Index, std::span<const Vec<3>>, std::span<const Vec<3>>,
-                                            const neighbors::BondList<3>&, Real);
+                                            const neighbors::BondList<3>&, Real, std::span<const Real>);
 template Tensor<3> hooke_stress<2>(const Tensor<2>&, const ElasticConstants&);
 template Tensor<3> hooke_stress<3>(const Tensor<3>&, const ElasticConstants&);
 template void recover_stress<2>(ParticleStore<2>&, const neighbors::BondList<2>&,
-                                const std::vector<const ElasticConstants*>&, Real);
+                                const std::vector<const ElasticConstants*>&, Real, std::span<const Real>);
 template void recover_stress<3>(ParticleStore<3>&, const neighbors::BondList<3>&,
-                                const std::vector<const ElasticConstants*>&, Real);
+                                const std::vector<const ElasticConstants*>&, Real, std::span<const Real>);
 
 }  // namespace ryushi::structure

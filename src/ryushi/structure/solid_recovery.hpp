@@ -1,9 +1,12 @@
 #pragma once
 // Recovery of strain and stress from a static solid solution.
 //
-// Displacement gradient by the corrected MPS gradient over the particle's bonds,
+// Displacement gradient by the quadratic least-squares fit over the particle's bonds
+// (operators/local_fit.hpp; weights w/r^2, pair radius (re_i + re_j)/2), exact for quadratic
+// fields wherever the fit is regular (surfaces included), else by the corrected MPS gradient
 //   G_i = [ sum_j w (u_j - u_i)(x_j - x_i)^T / r^2 ] [ sum_j w (x_j - x_i)(x_j - x_i)^T / r^2 ]^-1,
-// exact for linear fields at every particle (surfaces included); strain eps = (G + G^T)/2;
+// exact for linear fields; on the interior of a lattice both equal the MPS gradient. Strain
+// eps = (G + G^T)/2;
 // stress by Hooke's law sigma = lambda tr(eps) I + 2 mu eps (2D: lambda of plane stress or
 // plane strain, elastic_constants.hpp; s_zz = 0 in plane stress, nu (s_xx + s_yy) in plane
 // strain); von Mises s_vm = sqrt(3/2 s':s') of the full 3 x 3 stress.
@@ -19,11 +22,12 @@ namespace ryushi::structure {
 template <int dim>
 using Tensor = Eigen::Matrix<Real, dim, dim>;
 
-/// G_i of particle i over its unbroken bonds (bond partners j with include[j] if given).
+/// G_i of particle i over its unbroken bonds; `radius`: per-particle re_i (empty: re).
 /// A particle whose bonds do not span dim dimensions gets G = 0.
 template <int dim>
 Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::span<const Vec<dim>> u,
-                                  const neighbors::BondList<dim>& bonds, Real re);
+                                  const neighbors::BondList<dim>& bonds, Real re,
+                                  std::span<const Real> radius = {});
 
 /// The 3 x 3 stress of a (plane) strain by Hooke's law.
 template <int dim>
@@ -37,6 +41,7 @@ Real von_mises(const Tensor<3>& stress);
 /// non-null, from the Displacement field; others get zero (deformed position = position).
 template <int dim>
 void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
-                    const std::vector<const ElasticConstants*>& material, Real re);
+                    const std::vector<const ElasticConstants*>& material, Real re,
+                    std::span<const Real> radius = {});
 
 }  // namespace ryushi::structure

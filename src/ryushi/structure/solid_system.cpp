@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/LU>
+#include <algorithm>
+#include <limits>
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
-#include "ryushi/kernels/weight.hpp"
+#include "ryushi/kernels/pair_radius.hpp"
+#include "ryushi/linsolve/row_assembly.hpp"
+#include "ryushi/operators/local_fit.hpp"
 
 namespace ryushi::structure {
 
@@ -20,199 +23,279 @@ std::vector<Index> number_unknowns(const std::vector<bool>& in_system) {
 
 namespace {
 
-/// q_j for the bonds dx_j with weights w_j (w = 0: unusable bond, q = 0). False if the
-/// moment matrix of the form is singular (bonds that do not span the space).
+constexpr Real full_neighbourhood_tolerance = 1e-8;  ///< |m_i| re / n_i below: a lattice interior
+constexpr Real surface_cone_cosine = 0.5;            ///< no bond within 60 degrees of n: surface
+constexpr Real shell_factor = 1.5;                   ///< nearest shell: bonds < 1.5 x the shortest
+
+/// Everything the rows of one particle need from its neighbourhood (bonds in bond-list order).
 template <int dim>
-bool gradient_weights(RotationDivergenceForm form, const std::vector<Vec<dim>>& dxs,
-                      const std::vector<Real>& ws, Real re, Real ni, std::vector<Vec<dim>>& q) {
-  using Mat = Eigen::Matrix<Real, dim, dim>;
-  q.assign(dxs.size(), Vec<dim>::Zero());
-  if (form == RotationDivergenceForm::mps) {
-    for (std::size_t k = 0; k < dxs.size(); ++k) q[k] = Real(dim) / ni * ws[k] / dxs[k].squaredNorm() * dxs[k];
-    return true;
-  }
-  if (form == RotationDivergenceForm::corrected) {
-    Mat m = Mat::Zero();
-    for (std::size_t k = 0; k < dxs.size(); ++k) m += ws[k] / dxs[k].squaredNorm() * dxs[k] * dxs[k].transpose();
-    Eigen::FullPivLU<Mat> lu(m);
-    if (lu.rank() < dim) return false;
-    const Mat inv = lu.inverse();
-    for (std::size_t k = 0; k < dxs.size(); ++k) q[k] = inv * (ws[k] / dxs[k].squaredNorm() * dxs[k]);
-    return true;
-  }
-  // quadratic: weighted least squares on the basis (dx, dx_a dx_b / re); the gradient is the
-  // linear part of the fit.
-  constexpr int nb = dim + dim * (dim + 1) / 2;
-  using Basis = Eigen::Matrix<Real, nb, 1>;
-  auto basis = [&](const Vec<dim>& dx) {
-    Basis p;
-    int c = 0;
-    for (int a = 0; a < dim; ++a) p[c++] = dx[a];
-    for (int a = 0; a < dim; ++a)
-      for (int b = a; b < dim; ++b) p[c++] = dx[a] * dx[b] / re;
-    return p;
-  };
-  Eigen::Matrix<Real, nb, nb> m = Eigen::Matrix<Real, nb, nb>::Zero();
-  for (std::size_t k = 0; k < dxs.size(); ++k) {
-    const Basis p = basis(dxs[k]);
-    m += ws[k] / dxs[k].squaredNorm() * p * p.transpose();
-  }
-  Eigen::FullPivLU<Eigen::Matrix<Real, nb, nb>> lu(m);
-  if (lu.rank() < nb)
-    return gradient_weights<dim>(RotationDivergenceForm::corrected, dxs, ws, re, ni, q);
-  const Eigen::Matrix<Real, nb, nb> inv = lu.inverse();
+struct LocalRows {
+  Real density = 0;                  ///< n_i
+  Real re = 0;                       ///< re_i
+  SolidRow row = SolidRow::pair;
+  Vec<dim> normal = Vec<dim>::Zero();  ///< outward, for row == traction
+  std::vector<Vec<dim>> q;           ///< gradient weights of the R and D rows (10)
+  operators::LocalFitWeights<dim> fit;  ///< quadratic fit, for rows fit and traction
+  bool degenerate = false;           ///< a needed fit is singular
+};
+
+/// Outward normal estimate of a particle with a truncated neighbourhood: minus the sum of the
+/// unit bond vectors of its nearest shell (bonds shorter than 1.5 times its shortest bond). The
+/// shell sees only the particle's own face: one layer away from an edge, or where the spacing is
+/// graded along the face, the weighted first moment m of the whole neighbourhood tilts, the
+/// shell's unit vectors do not. Falls back to -m if the shell is balanced.
+template <int dim>
+Vec<dim> surface_normal(const std::vector<Vec<dim>>& dxs, const std::vector<Real>& ws, const Vec<dim>& m) {
+  Real shortest = std::numeric_limits<Real>::max();
   for (std::size_t k = 0; k < dxs.size(); ++k)
-    q[k] = (inv * (ws[k] / dxs[k].squaredNorm() * basis(dxs[k]))).template head<dim>();
-  return true;
+    if (ws[k] > 0) shortest = std::min(shortest, dxs[k].norm());
+  Vec<dim> sum = Vec<dim>::Zero();
+  for (std::size_t k = 0; k < dxs.size(); ++k)
+    if (ws[k] > 0 && dxs[k].norm() < shell_factor * shortest) sum += dxs[k].normalized();
+  if (sum.norm() > 1e-8) return -sum.normalized();
+  return -m.normalized();
 }
+
+template <int dim>
+LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::vector<Vec<dim>>& dxs,
+                          const std::vector<Real>& ws, Real re_i) {
+  LocalRows<dim> lr;
+  lr.re = re_i;
+  for (const Real w : ws) lr.density += w;
+  if (!(lr.density > 0)) return lr;
+  const std::span<const Vec<dim>> dx(dxs);
+  const std::span<const Real> w(ws);
+  const auto ii = static_cast<std::size_t>(i);
+  if (in.surface == SurfaceTreatment::traction) {
+    const Vec<dim> m = operators::first_moment<dim>(dx, w);
+    const bool on_traction = !in.traction_normal.empty() && in.traction_normal[ii].squaredNorm() > 0;
+    if (on_traction || m.norm() * re_i / lr.density > full_neighbourhood_tolerance) {
+      lr.normal = on_traction ? Vec<dim>(in.traction_normal[ii].normalized()) : surface_normal<dim>(dxs, ws, m);
+      bool outward_bond = false;
+      for (std::size_t k = 0; k < dxs.size() && !on_traction; ++k)
+        outward_bond = outward_bond || (ws[k] > 0 && dxs[k].dot(lr.normal) > surface_cone_cosine * dxs[k].norm());
+      lr.row = on_traction || !outward_bond ? SolidRow::traction : SolidRow::fit;
+      lr.degenerate = !operators::quadratic_fit_weights<dim>(dx, w, re_i, lr.fit);
+      lr.q = lr.fit.gradient;
+      return lr;
+    }
+  }
+  operators::LocalFitWeights<dim> g;
+  switch (in.form) {
+    case RotationDivergenceForm::mps:
+      lr.q.resize(dxs.size());
+      for (std::size_t k = 0; k < dxs.size(); ++k)
+        lr.q[k] = Real(dim) / lr.density * ws[k] / dxs[k].squaredNorm() * dxs[k];
+      break;
+    case RotationDivergenceForm::corrected:
+      lr.degenerate = !operators::linear_fit_weights<dim>(dx, w, g);
+      lr.q = std::move(g.gradient);
+      break;
+    case RotationDivergenceForm::quadratic:
+      // Falls back to the corrected gradient where the quadratic fit is singular.
+      if (!operators::quadratic_fit_weights<dim>(dx, w, re_i, g))
+        lr.degenerate = !operators::linear_fit_weights<dim>(dx, w, g);
+      lr.q = std::move(g.gradient);
+      break;
+  }
+  return lr;
+}
+
+/// (curl-type) cross product coefficients: (a x b)_c = a_p b_q - a_q b_p, p = c+1, q = c+2.
+constexpr int next(int c, int k) { return (c + k) % 3; }
 
 }  // namespace
 
 template <int dim>
 SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
   using B = SolidBlock<dim>;
-  using Triplet = Eigen::Triplet<Real>;
   const auto& bonds = *in.bonds;
   const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
   auto usable = [&](Index j, Index b) {
     return !broken[static_cast<std::size_t>(b)] && in.unknown[static_cast<std::size_t>(j)] >= 0;
   };
+  auto radius_of = [&](Index i) { return in.radius.empty() ? in.re : in.radius[static_cast<std::size_t>(i)]; };
   SolidSystem sys;
   for (std::size_t i = 0; i < in.unknown.size(); ++i)
     if (in.unknown[i] >= 0) sys.particle_of.push_back(static_cast<Index>(i));
   const auto blocks = static_cast<Index>(sys.particle_of.size());
   const Eigen::Index n = static_cast<Eigen::Index>(blocks) * B::size;
   sys.rhs = DenseVector::Zero(n);
-  std::vector<std::vector<Triplet>> rows(static_cast<std::size_t>(blocks));
 
-  // n_i over the particle's own bonds; checked before assembly (no throw inside a parallel loop).
-  // and the weights q_ij of the gradient in (10), grad u_i = sum_j (u_j - u_i) q_ij^T.
-  std::vector<Real> density(static_cast<std::size_t>(blocks), 0.0);
-  std::vector<std::vector<Vec<dim>>> weights(static_cast<std::size_t>(blocks));
-  std::vector<std::uint8_t> degenerate(static_cast<std::size_t>(blocks), 0);
+  // Neighbourhood quantities, checked before assembly (no throw inside a parallel loop).
+  std::vector<LocalRows<dim>> local(static_cast<std::size_t>(blocks));
   parallel_for(blocks, [&](Index k) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
-    Real ni = 0;
     std::vector<Vec<dim>> dxs;
     std::vector<Real> ws;
     bonds.for_each_bond(i, [&](Index j, Index b) {
       const Vec<dim> dx = in.x[static_cast<std::size_t>(j)] - in.x[static_cast<std::size_t>(i)];
-      const Real w = usable(j, b) ? kernels::weight(dx.norm(), in.re) : 0;
-      ni += w;
       dxs.push_back(dx);
-      ws.push_back(w);
+      ws.push_back(usable(j, b) ? kernels::pair_weight(dx.norm(), radius_of(i), radius_of(j)) : 0);
     });
-    density[static_cast<std::size_t>(k)] = ni;
-    if (ni > 0) degenerate[static_cast<std::size_t>(k)] = !gradient_weights<dim>(in.form, dxs, ws, in.re, ni, weights[static_cast<std::size_t>(k)]);
+    local[static_cast<std::size_t>(k)] = local_rows<dim>(in, i, dxs, ws, radius_of(i));
   });
-  for (Index k = 0; k < blocks; ++k)
-    if (degenerate[static_cast<std::size_t>(k)] && density[static_cast<std::size_t>(k)] > 0) {
-      const Index i = sys.particle_of[static_cast<std::size_t>(k)];
-      throw DomainError(fmt::format("solid particle {}: its bonds do not span {} dimensions, so the "
-                                    "corrected gradient of (10) is undefined", i, dim));
-    }
-  for (Index k = 0; k < blocks; ++k)
-    if (!(density[static_cast<std::size_t>(k)] > 0)) {
-      const Index i = sys.particle_of[static_cast<std::size_t>(k)];
-      const auto& xi = in.x[static_cast<std::size_t>(i)];
-      throw DomainError(fmt::format("solid particle {} at ({}, {}{}) has no bond within re = {} m: it is "
-                                    "not connected to its body", i, xi[0], xi[1],
-                                    dim == 3 ? fmt::format(", {}", xi[dim - 1]) : std::string(), in.re));
-    }
+  for (Index k = 0; k < blocks; ++k) {
+    const Index i = sys.particle_of[static_cast<std::size_t>(k)];
+    const auto& lr = local[static_cast<std::size_t>(k)];
+    const auto& xi = in.x[static_cast<std::size_t>(i)];
+    const std::string at = fmt::format("({}, {}{})", xi[0], xi[1], dim == 3 ? fmt::format(", {}", xi[dim - 1]) : std::string());
+    if (!(lr.density > 0))
+      throw DomainError(fmt::format("solid particle {} at {} has no bond within re = {} m: it is "
+                                    "not connected to its body", i, at, lr.re));
+    if (lr.degenerate)
+      throw DomainError(fmt::format("solid particle {} at {}: its bonds do not span {} dimensions (or "
+                                    "the quadratic basis), so the gradient of (10) is undefined there",
+                                    i, at, dim));
+  }
+  sys.row_kind.resize(static_cast<std::size_t>(blocks));
+  for (Index k = 0; k < blocks; ++k) sys.row_kind[static_cast<std::size_t>(k)] = local[static_cast<std::size_t>(k)].row;
 
-  parallel_for(blocks, [&](Index k) {
+  // Each particle writes only its own rows (and rhs entries), straight into CSR
+  // (linsolve/row_assembly.hpp): deterministic for any thread count.
+  sys.matrix = linsolve::assemble_row_blocks(blocks, B::size, n, [&](Index k, linsolve::RowBlockSink& sink) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
     const auto ii = static_cast<std::size_t>(i);
-    auto& out = rows[static_cast<std::size_t>(k)];
+    const auto& lr = local[static_cast<std::size_t>(k)];
     const Eigen::Index row0 = static_cast<Eigen::Index>(k) * B::size;
+    auto emit = [&](Eigen::Index row, Eigen::Index column, Real value) {
+      sink.add(static_cast<int>(row - row0), static_cast<int>(column), value);
+    };
     auto col = [&](Index j, int c) {
       return static_cast<Eigen::Index>(in.unknown[static_cast<std::size_t>(j)]) * B::size + c;
     };
-    const auto& q_of = weights[static_cast<std::size_t>(k)];
-    std::size_t entry = 0;
     const Real mu = in.mu[ii], lambda = in.lambda[ii];
-    const Real scale = in.re * in.re / (2 * mu);  // momentum rows
+    const Real scale = lr.re * lr.re / (2 * mu);   // momentum rows
+    const Real tscale = lr.re / (2 * mu);          // traction rows
     const std::uint8_t fixed = in.fixed.empty() ? 0 : in.fixed[ii];
     const Real cm = 2 * Real(dim) / in.n0 * scale;
+    auto free = [&](int a) { return !(fixed & (1u << a)); };
 
     // R and D rows: identity on R_i, D_i.
     for (int c = 0; c < B::rotation_components; ++c)
-      out.emplace_back(row0 + B::rotation(c), col(i, B::rotation(c)), 1.0);
-    out.emplace_back(row0 + B::divergence, col(i, B::divergence), 1.0);
+      emit(row0 + B::rotation(c), col(i, B::rotation(c)), 1.0);
+    emit(row0 + B::divergence, col(i, B::divergence), 1.0);
     for (int a = 0; a < dim; ++a)
-      if (fixed & (1u << a)) out.emplace_back(row0 + B::u(a), col(i, B::u(a)), 1.0);
+      if (!free(a)) emit(row0 + B::u(a), col(i, B::u(a)), 1.0);
+    if (lr.row == SolidRow::traction) {
+      // lambda D_i n_a - mu (R_i x n)_a (3D) or - mu R_i n_perp,a (2D); the grad u part per bond.
+      for (int a = 0; a < dim; ++a) {
+        if (!free(a)) continue;
+        const Eigen::Index ra = row0 + B::u(a);
+        emit(ra, col(i, B::divergence), tscale * lambda * lr.normal[a]);
+        if constexpr (dim == 2) {
+          const Real n_perp = a == 0 ? -lr.normal.y() : lr.normal.x();
+          emit(ra, col(i, B::rotation(0)), -tscale * mu * n_perp);
+        } else {
+          // (R x n)_a = R_p n_q - R_q n_p.
+          const int p = next(a, 1), q = next(a, 2);
+          emit(ra, col(i, B::rotation(p)), -tscale * mu * lr.normal[q]);
+          emit(ra, col(i, B::rotation(q)), tscale * mu * lr.normal[p]);
+        }
+      }
+    }
 
+    std::size_t entry = 0;
     bonds.for_each_bond(i, [&](Index j, Index b) {
-      const Vec<dim> q = q_of[entry++];
+      const std::size_t e = entry++;
       if (!usable(j, b)) return;
+      const Vec<dim> q = lr.q[e];
       const Vec<dim> dx = in.x[static_cast<std::size_t>(j)] - in.x[ii];
-      const Real r = dx.norm(), w = kernels::weight(r, in.re);
+      const Real r = dx.norm(), w = kernels::pair_weight(r, lr.re, radius_of(j));
       if (w == 0) return;
-      const Vec<dim> t = dx / r;
-      // (10): grad u_i = sum_j (u_j - u_i) q_j^T, q_j = C_i w (x_j - x_i)/r^2 (= d/n_i w t/r for
-      // form mps); D_i = sum (u_j - u_i).q, R_i = sum (u_j - u_i).(-q_y, q_x) (2D) or
-      // sum q x (u_j - u_i) (3D).
+      // (10): grad u_i = sum_j (u_j - u_i) q_j^T; D_i = sum (u_j - u_i).q, R_i = sum
+      // (u_j - u_i).(-q_y, q_x) (2D) or sum q x (u_j - u_i) (3D).
       if constexpr (dim == 2) {
         const Vec<2> s(-q.y(), q.x());
         for (int a = 0; a < 2; ++a) {
-          out.emplace_back(row0 + B::rotation(0), col(j, B::u(a)), -s[a]);
-          out.emplace_back(row0 + B::rotation(0), col(i, B::u(a)), s[a]);
+          emit(row0 + B::rotation(0), col(j, B::u(a)), -s[a]);
+          emit(row0 + B::rotation(0), col(i, B::u(a)), s[a]);
         }
       } else {
-        // (t x v)_c = eps_cab t_a v_b.
         for (int c = 0; c < 3; ++c) {
-          const int a = (c + 1) % 3, bb = (c + 2) % 3;  // (t x v)_c = t_a v_bb - t_bb v_a
-          out.emplace_back(row0 + B::rotation(c), col(j, B::u(bb)), -q[a]);
-          out.emplace_back(row0 + B::rotation(c), col(i, B::u(bb)), q[a]);
-          out.emplace_back(row0 + B::rotation(c), col(j, B::u(a)), q[bb]);
-          out.emplace_back(row0 + B::rotation(c), col(i, B::u(a)), -q[bb]);
+          const int a = next(c, 1), bb = next(c, 2);  // (q x v)_c = q_a v_bb - q_bb v_a
+          emit(row0 + B::rotation(c), col(j, B::u(bb)), -q[a]);
+          emit(row0 + B::rotation(c), col(i, B::u(bb)), q[a]);
+          emit(row0 + B::rotation(c), col(j, B::u(a)), q[bb]);
+          emit(row0 + B::rotation(c), col(i, B::u(a)), -q[bb]);
         }
       }
       for (int a = 0; a < dim; ++a) {
-        out.emplace_back(row0 + B::divergence, col(j, B::u(a)), -q[a]);
-        out.emplace_back(row0 + B::divergence, col(i, B::u(a)), q[a]);
+        emit(row0 + B::divergence, col(j, B::u(a)), -q[a]);
+        emit(row0 + B::divergence, col(i, B::u(a)), q[a]);
+      }
+
+      if (lr.row == SolidRow::traction) {
+        // 2 mu sum_j (u_j - u_i)(g_j . n), component a.
+        const Real h = tscale * 2 * mu * lr.fit.gradient[e].dot(lr.normal);
+        for (int a = 0; a < dim; ++a) {
+          if (!free(a)) continue;
+          emit(row0 + B::u(a), col(j, B::u(a)), h);
+          emit(row0 + B::u(a), col(i, B::u(a)), -h);
+        }
+        return;
+      }
+      if (lr.row == SolidRow::fit) {
+        // 2 mu lap u + mu curl R + lambda grad D, all from the quadratic fit.
+        const Real l = scale * 2 * mu * lr.fit.laplacian[e];
+        const Vec<dim> g = scale * lr.fit.gradient[e];
+        for (int a = 0; a < dim; ++a) {
+          if (!free(a)) continue;
+          const Eigen::Index ra = row0 + B::u(a);
+          emit(ra, col(j, B::u(a)), l);
+          emit(ra, col(i, B::u(a)), -l);
+          emit(ra, col(j, B::divergence), lambda * g[a]);
+          emit(ra, col(i, B::divergence), -lambda * g[a]);
+          if constexpr (dim == 2) {
+            // curl of the scalar R: (R_y, -R_x).
+            const Real c = a == 0 ? g.y() : -g.x();
+            emit(ra, col(j, B::rotation(0)), mu * c);
+            emit(ra, col(i, B::rotation(0)), -mu * c);
+          } else {
+            // (curl R)_a = d_p R_q - d_q R_p.
+            const int p = next(a, 1), qq = next(a, 2);
+            emit(ra, col(j, B::rotation(qq)), mu * g[p]);
+            emit(ra, col(i, B::rotation(qq)), -mu * g[p]);
+            emit(ra, col(j, B::rotation(p)), -mu * g[qq]);
+            emit(ra, col(i, B::rotation(p)), mu * g[qq]);
+          }
+        }
+        return;
       }
       // (11), component a.
+      const Vec<dim> t = dx / r;
       const Real h = cm * w;
       for (int a = 0; a < dim; ++a) {
-        if (fixed & (1u << a)) continue;
+        if (!free(a)) continue;
         const Eigen::Index ra = row0 + B::u(a);
-        out.emplace_back(ra, col(j, B::u(a)), h * 2 * mu / (r * r));
-        out.emplace_back(ra, col(i, B::u(a)), -h * 2 * mu / (r * r));
+        emit(ra, col(j, B::u(a)), h * 2 * mu / (r * r));
+        emit(ra, col(i, B::u(a)), -h * 2 * mu / (r * r));
         const Real hd = h * lambda / (2 * r) * t[a];
-        out.emplace_back(ra, col(j, B::divergence), hd);
-        out.emplace_back(ra, col(i, B::divergence), hd);
+        emit(ra, col(j, B::divergence), hd);
+        emit(ra, col(i, B::divergence), hd);
         if constexpr (dim == 2) {
           const Real s_a = a == 0 ? -t.y() : t.x();
           const Real hr = -h * mu / (2 * r) * s_a;
-          out.emplace_back(ra, col(j, B::rotation(0)), hr);
-          out.emplace_back(ra, col(i, B::rotation(0)), hr);
+          emit(ra, col(j, B::rotation(0)), hr);
+          emit(ra, col(i, B::rotation(0)), hr);
         } else {
-          // (t x R)_a = t_p R_q - t_q R_p, p = a+1, q = a+2.
-          const int p = (a + 1) % 3, q = (a + 2) % 3;
+          // (t x R)_a = t_p R_q - t_q R_p.
+          const int p = next(a, 1), qq = next(a, 2);
           const Real hr = h * mu / (2 * r);
-          out.emplace_back(ra, col(j, B::rotation(q)), hr * t[p]);
-          out.emplace_back(ra, col(i, B::rotation(q)), hr * t[p]);
-          out.emplace_back(ra, col(j, B::rotation(p)), -hr * t[q]);
-          out.emplace_back(ra, col(i, B::rotation(p)), -hr * t[q]);
+          emit(ra, col(j, B::rotation(qq)), hr * t[p]);
+          emit(ra, col(i, B::rotation(qq)), hr * t[p]);
+          emit(ra, col(j, B::rotation(p)), -hr * t[qq]);
+          emit(ra, col(i, B::rotation(p)), -hr * t[qq]);
         }
       }
     });
     for (int a = 0; a < dim; ++a) {
       const Eigen::Index ra = row0 + B::u(a);
-      if (fixed & (1u << a)) sys.rhs[ra] = in.fixed_value[ii][a];
+      if (!free(a)) sys.rhs[ra] = in.fixed_value[ii][a];
+      else if (lr.row == SolidRow::traction) sys.rhs[ra] = in.traction.empty() ? 0 : tscale * in.traction[ii][a];
       else if (!in.body_force.empty()) sys.rhs[ra] = -scale * in.body_force[ii][a];
     }
   });
-
-  std::size_t total = 0;
-  for (const auto& r : rows) total += r.size();
-  std::vector<Triplet> all;
-  all.reserve(total);
-  for (const auto& r : rows) all.insert(all.end(), r.begin(), r.end());
-  sys.matrix.resize(n, n);
-  sys.matrix.setFromTriplets(all.begin(), all.end());
-  sys.matrix.makeCompressed();
   return sys;
 }
 

@@ -23,9 +23,33 @@
 // other treatment. f is a force per volume (N/m^3): gravity rho g, or a traction force F_i
 // spread over the particle's volume l0^dim.
 //
+// Surface treatment (SurfaceTreatment below). `springs` is the seed's: every particle has row
+// (11), a free-surface particle simply has fewer springs, and a traction enters as the force
+// F_i / l0^dim. The row then enforces sigma . n = 0 only to O(l0) (its truncated sums leave
+// O(1) consistency errors in the outer rows), and the solution converges at first order.
+// `traction` makes the near-surface rows consistent: with m_i = sum_j w dx/r^2 (zero on a full
+// lattice neighbourhood) and n_i the outward normal (minus the sum of the unit bond vectors of
+// the nearest shell, bonds < 1.5 x the particle's shortest; -m_i/|m_i| if that sum vanishes),
+//   - full neighbourhood (|m_i| re / n_i < 1e-8): row (11) as above;
+//   - a surface particle (a traction boundary acts on it, or no bond lies within 60 degrees of
+//     n_i): the traction condition sigma_i . n = t_i with the quadratic-fit gradient
+//     (operators/local_fit.hpp),
+//       lambda D_i n + 2 mu sum_j (u_j - u_i)(g_j . n) - mu R_i n_perp = t       (2D, n_perp = (-n_y, n_x))
+//       lambda D_i n + 2 mu sum_j (u_j - u_i)(g_j . n) - mu R_i x n     = t       (3D),
+//     (t = 0 on a free surface), since sigma n = lambda D n + 2 mu grad u n - mu (curl u) x n;
+//   - otherwise (truncated, not outermost): (5) with quadratic-fit derivatives,
+//       2 mu lap u + mu curl R + lambda grad D = -f;
+//   and the R and D rows (10) of every truncated particle use the quadratic fit.
+// Both treatments are exact for linear fields; `traction` is also exact for quadratic fields
+// at every row, so the error is O(l0^2).
+//
+// Non-uniform spacing: with per-particle radii re_i (`radius`), a bond uses re_ij =
+// (re_i + re_j)/2 in w (symmetric pair weights); n0 is the same for every particle (w is
+// scale-free, so n0 depends only on re_i / l_i).
+//
 // Prescribed displacement: the momentum row of each prescribed component a of u_i is replaced
-// by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by re^2/(2 mu_i), so every
-// row of the system is of order one.
+// by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by re^2/(2 mu_i) and traction
+// rows by re/(2 mu_i), so every row of the system is of order one.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -50,6 +74,9 @@ using DenseVector = linsolve::Vector;
 ///              other forms (falls back to corrected where the fit is singular).
 enum class RotationDivergenceForm { mps, corrected, quadratic };
 
+/// Rows of the particles near a free surface or a traction boundary (see the file comment).
+enum class SurfaceTreatment { springs, traction };
+
 /// Unknowns of one particle in the system vector.
 template <int dim>
 struct SolidBlock {
@@ -69,15 +96,25 @@ struct SolidSystemInput {
   std::vector<Vec<dim>> body_force;       ///< per particle, N/m^3 (empty: none)
   std::vector<std::uint8_t> fixed;        ///< per particle: bit a set = component a prescribed
   std::vector<Vec<dim>> fixed_value;      ///< per particle: the prescribed displacement, m
+  /// surface = traction: per particle, the outward unit normal of the traction boundary acting
+  /// on it (zero: none; the particle may still be a free surface) and the traction, Pa.
+  /// surface = springs: unused (tractions come as body_force).
+  std::vector<Vec<dim>> traction_normal, traction;
+  std::vector<Real> radius;               ///< per particle re_i, m (empty: re for all)
   Real re = 0;                            ///< m
   Real n0 = 0;                            ///< of the reference lattice at re
   RotationDivergenceForm form = RotationDivergenceForm::quadratic;
+  SurfaceTreatment surface = SurfaceTreatment::springs;
 };
+
+/// What kind of momentum row each particle got (for output and tests).
+enum class SolidRow : std::uint8_t { pair, fit, traction };
 
 struct SolidSystem {
   SparseMatrix matrix;
   DenseVector rhs;
   std::vector<Index> particle_of;  ///< block number -> particle
+  std::vector<SolidRow> row_kind;  ///< per block
 };
 
 /// Block numbers for the particles with in_system[i] true, in index order (-1 for the others).

@@ -3,13 +3,15 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <set>
 
 #include "ryushi/core/error.hpp"
-#include "ryushi/kernels/weight.hpp"
+#include "ryushi/kernels/pair_radius.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
 #include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/solid_recovery.hpp"
+#include "ryushi/structure/solid_solve.hpp"
 #include "ryushi/structure/solid_system.hpp"
 
 namespace ryushi::structure {
@@ -24,6 +26,29 @@ RotationDivergenceForm form_of(const std::string& s) {
   if (s == "mps") return RotationDivergenceForm::mps;
   if (s == "corrected") return RotationDivergenceForm::corrected;
   return RotationDivergenceForm::quadratic;
+}
+
+/// re_i = (re/l0) spacing_i of the solid particles when their spacings differ from l0 (empty:
+/// uniform). The neighbour search covers re, so no spacing may exceed l0.
+template <int dim>
+std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vector<bool>& in_system,
+                                 Real re, Real l0) {
+  if (!store.template has<ryushi::field::Spacing>()) return {};
+  const auto& spacing = store.template get<ryushi::field::Spacing>();
+  bool uniform = true;
+  for (std::size_t i = 0; i < in_system.size(); ++i) {
+    if (!in_system[i]) continue;
+    if (spacing[i] > l0 * (1 + 1e-9))
+      throw InputError(fmt::format("solid particle {} has spacing {} m, larger than simulation.particle_spacing "
+                                   "= {} m: set particle_spacing to the largest spacing of the arrangement "
+                                   "(it sets the neighbour search radius)", i, spacing[i], l0));
+    uniform = uniform && std::abs(spacing[i] - l0) <= 1e-9 * l0;
+  }
+  if (uniform) return {};
+  std::vector<Real> radius(in_system.size(), re);
+  for (std::size_t i = 0; i < in_system.size(); ++i)
+    if (in_system[i]) radius[i] = kernels::particle_radius(re / l0, spacing[i]);
+  return radius;
 }
 
 }  // namespace
@@ -65,13 +90,17 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   if (solid_bodies.empty())
     throw InputError(fmt::format("{}: key 'simulation.solver': 'static_solid' needs at least one body of kind 'solid'", spec_.file));
 
-  // 1. Bonds within re between solid particles of the same body.
+  // 1. Bonds within re_ij = (re_i + re_j)/2, re_i = (re/l0) spacing_i, between solid particles
+  // of the same body.
   ctx.update_neighbors();
   const Real re = ctx.laplacian.re;
   const auto x = ctx.positions();
+  const std::vector<Real> radius = particle_radii(store, in_system, re, ctx.l0);
+  auto radius_of = [&](std::size_t i) { return radius.empty() ? re : radius[i]; };
   auto bonds = neighbors::BondList<dim>::from_neighbors(ctx.neighbors, x, [&](Index i, Index j) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-    return in_system[a] && in_system[b] && body[a] == body[b] && (x[b] - x[a]).squaredNorm() < re * re;
+    return in_system[a] && in_system[b] && body[a] == body[b] &&
+           kernels::within_pair_radius((x[b] - x[a]).norm(), radius_of(a), radius_of(b));
   });
 
   // 2. Loads and constraints; every solid body must be held.
@@ -98,7 +127,15 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
       in.mu[static_cast<std::size_t>(i)] = c->mu;
       in.lambda[static_cast<std::size_t>(i)] = c->lambda;
     }
+  in.surface = spec_.static_solid.surface == "springs" ? SurfaceTreatment::springs : SurfaceTreatment::traction;
   in.body_force = loads.body_force;
+  if (in.surface == SurfaceTreatment::springs) {
+    for (std::size_t i = 0; i < in.body_force.size(); ++i) in.body_force[i] += loads.traction_force[i];
+  } else {
+    in.traction_normal = loads.traction_normal;
+    in.traction = loads.traction;
+  }
+  in.radius = radius;
   in.fixed = loads.fixed;
   in.fixed_value = loads.fixed_value;
   in.re = re;
@@ -114,18 +151,16 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   params.tolerance = spec_.static_solid.tolerance;
   params.max_iterations = spec_.static_solid.max_iterations;
   params.system_name = "static solid " + names;
-  auto solver = linsolve::make_linear_solver(params);
-  DenseVector v;
-  linsolve::SolveReport report;
+  SolidSolveResult solved;
   try {
-    solver->set_operator(sys.matrix);
-    report = solver->solve(sys.rhs, v);
-    linsolve::require_converged(report, params.system_name);
+    solved = solve_solid_system<dim>(sys, params, spec_.static_solid.eliminate);
   } catch (const SolverError& e) {
     throw SolverError(std::string(e.what()) +
                       " (a singular system usually means a body is not held against rigid motion: "
                       "prescribe enough displacement components to stop every translation and rotation)");
   }
+  const DenseVector& v = solved.solution;
+  const linsolve::SolveReport& report = solved.report;
 
   // 4. Fields.
   auto& u = store.template add<ryushi::field::Displacement>();
@@ -139,11 +174,21 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
     else for (int c = 0; c < 3; ++c) rot[i][c] = v[o + B::rotation(c)];
     div[i] = v[o + B::divergence];
   }
-  recover_stress<dim>(store, bonds, material, re);
+  recover_stress<dim>(store, bonds, material, re, radius);
 
   stats_["unknowns"] = static_cast<double>(sys.matrix.rows());
   stats_["non_zeros"] = static_cast<double>(sys.matrix.nonZeros());
+  stats_["solved_unknowns"] = static_cast<double>(solved.unknowns);  // after elimination, if any
+  stats_["solved_non_zeros"] = static_cast<double>(solved.nonzeros);
+  stats_["elimination_seconds"] = solved.elimination_seconds;
   stats_["bonds"] = static_cast<double>(bonds.bond_count());
+  double traction_rows = 0, fit_rows = 0;
+  for (const SolidRow r : sys.row_kind) {
+    traction_rows += r == SolidRow::traction;
+    fit_rows += r == SolidRow::fit;
+  }
+  stats_["surface_particles"] = traction_rows;  // traction-condition rows (surface = traction)
+  stats_["fit_particles"] = fit_rows;           // least-squares rows at truncated neighbourhoods
   stats_["solve_seconds"] = report.setup_seconds + report.solve_seconds;
   stats_["iterations"] = report.iterations;
   stats_["residual"] = report.residual;

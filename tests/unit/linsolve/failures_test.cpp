@@ -192,7 +192,8 @@ TEST(Registry, UnknownNameIsInputErrorListingKnownNames) {
     for (const auto& name : builtin_solver_names()) EXPECT_TRUE(has(msg, name));
   }
   EXPECT_EQ(builtin_solver_names(),
-            (std::vector<std::string>{"bicgstab_ilut", "cg_ic", "gmres_ilut", "sparse_lu", "umfpack"}));
+            (std::vector<std::string>{"bicgstab_amg", "bicgstab_ilut", "cg_amg", "cg_ic", "gmres_amg", "gmres_ilut",
+                                      "sparse_lu", "umfpack"}));
 }
 
 TEST(Registry, CustomBackendCanBeAdded) {

@@ -22,12 +22,22 @@ struct CantileverResult {
   Index beam_particles = 0, clamp_particles = 0;
 };
 
+struct CantileverOptions {
+  Real re_over_l0 = 3.0;
+  int clamp_columns = 4;
+  bool prescribe_face = false;  ///< also prescribe the exact displacement at x = 0
+  Real length = 24, depth = 12;
+  int nx = 17;
+  RotationDivergenceForm form = RotationDivergenceForm::quadratic;
+  SurfaceTreatment surface = SurfaceTreatment::springs;
+  Real surface_margin = 0;      ///< springs: exact solution of a beam deeper by 2 margin l0
+};
+
 /// Beam [0, length] x [-depth/2, depth/2] on a square lattice of nx columns (l0 = length/(nx-1)).
-inline CantileverResult solve_cantilever(Real re_over_l0 = 3.0, int clamp_columns = 3,
-                                         bool prescribe_face = false, Real length = 24, Real depth = 12,
-                                         int nx = 17,
-                                         RotationDivergenceForm form = RotationDivergenceForm::quadratic,
-                                         Real surface_margin = 0) {
+inline CantileverResult solve_cantilever(const CantileverOptions& o = {}) {
+  const Real re_over_l0 = o.re_over_l0, length = o.length, depth = o.depth, surface_margin = o.surface_margin;
+  const int clamp_columns = o.clamp_columns, nx = o.nx;
+  const bool prescribe_face = o.prescribe_face;
   const Real l0 = length / (nx - 1);
   const int ny = static_cast<int>(std::lround(depth / l0)) + 1;
   const TimoshenkoBeam beam{1000, length, depth + 2 * surface_margin * l0, 3e7, 0.3, false};
@@ -48,7 +58,8 @@ inline CantileverResult solve_cantilever(Real re_over_l0 = 3.0, int clamp_column
   in.fixed.assign(static_cast<std::size_t>(n), 0);
   in.fixed_value.assign(static_cast<std::size_t>(n), Vec<2>::Zero());
   in.re = re;
-  in.form = form;
+  in.form = o.form;
+  in.surface = o.surface;
   in.n0 = kernels::lattice_constants<2>(re_over_l0, l0).n0;
   CantileverResult res;
   std::vector<Index> tip_face;
@@ -61,12 +72,22 @@ inline CantileverResult solve_cantilever(Real re_over_l0 = 3.0, int clamp_column
     if (xi < -1e-9 * l0) ++res.clamp_particles; else ++res.beam_particles;
     if (std::abs(xi - length) < 1e-9 * l0) tip_face.push_back(i);
   }
-  const auto forces = traction_forces<2>(x, tip_face, Vec<2>(1, 0), l0, [&](const Vec<2>& p) {
+  auto tip_traction = [&](const Vec<2>& p) {
     const auto s = beam.stress(p);
     return Vec<2>(s[0], s[2]);  // sigma . (1, 0)
-  }, surface_margin * l0);
-  for (std::size_t k = 0; k < tip_face.size(); ++k)
-    in.body_force[static_cast<std::size_t>(tip_face[k])] = forces[k] / (l0 * l0);
+  };
+  if (o.surface == SurfaceTreatment::traction) {
+    in.traction_normal.assign(static_cast<std::size_t>(n), Vec<2>::Zero());
+    in.traction.assign(static_cast<std::size_t>(n), Vec<2>::Zero());
+    for (const Index i : tip_face) {
+      in.traction_normal[static_cast<std::size_t>(i)] = Vec<2>(1, 0);
+      in.traction[static_cast<std::size_t>(i)] = tip_traction(x[static_cast<std::size_t>(i)]);
+    }
+  } else {
+    const auto forces = traction_forces<2>(x, tip_face, Vec<2>(1, 0), l0, tip_traction, surface_margin * l0);
+    for (std::size_t k = 0; k < tip_face.size(); ++k)
+      in.body_force[static_cast<std::size_t>(tip_face[k])] = forces[k] / (l0 * l0);
+  }
   const auto sys = assemble_solid_system<2>(in);
   Eigen::SparseLU<Eigen::SparseMatrix<Real>> lu;
   lu.compute(Eigen::SparseMatrix<Real>(sys.matrix));

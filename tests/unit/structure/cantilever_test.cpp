@@ -1,8 +1,8 @@
 // The seed's cantilever (17 x 9 particles, L = 2D, re = 3.0 l0) with the exact displacement on
-// 4 clamp columns and the parabolic end shear. The seed reports a tip deflection within 1 %;
-// this implementation measures -18.9 % (quadratic R/D rows) at 17 x 9, converging at first
-// order (docs: validation/cantilever/README.md). These tests pin what holds exactly and the
-// convergence; the 1 % target is checked (and currently fails) by validation/cantilever.
+// 4 clamp columns and the parabolic end shear, with the seed's surface treatment "springs"
+// (surface particles just have fewer springs): -18.9 % at 17 x 9 (quadratic R/D rows),
+// converging at first order. The treatment "traction" (surface_rows_test.cpp) converges at
+// second order; validation/cantilever compares both with the seed's 1 % claim.
 #include <gtest/gtest.h>
 
 #include "cantilever_fixture.hpp"
@@ -10,7 +10,7 @@
 namespace ryushi::structure::test {
 
 TEST(Cantilever, SeedResolutionCounts) {
-  const auto r = solve_cantilever(3.0, 4, false, 24, 12, 17);
+  const auto r = solve_cantilever();
   EXPECT_EQ(r.beam_particles, 153);
   EXPECT_EQ(r.clamp_particles, 36);
   EXPECT_NEAR(r.tip_exact, 1.25e-3, 1e-15);
@@ -22,7 +22,7 @@ TEST(Cantilever, SeedResolutionCounts) {
 TEST(Cantilever, TipErrorConvergesAtFirstOrder) {
   Real previous = 0;
   for (int nx : {17, 33}) {  // 65 and 129 columns: validation/cantilever (full)
-    const auto r = solve_cantilever(3.0, 4, false, 24, 12, nx);
+    const auto r = solve_cantilever({.nx = nx});
     const Real error = std::abs(r.tip - r.tip_exact) / r.tip_exact;
     if (previous > 0) {
       EXPECT_GT(previous / error, 1.8) << "nx " << nx;  // first order: ratio 2 (measured 2.5)
@@ -33,8 +33,8 @@ TEST(Cantilever, TipErrorConvergesAtFirstOrder) {
 }
 
 TEST(Cantilever, QuadraticRowsBeatTheSeedForm) {
-  const auto q = solve_cantilever(3.0, 4, false, 24, 12, 17, RotationDivergenceForm::quadratic);
-  const auto m = solve_cantilever(3.0, 4, false, 24, 12, 17, RotationDivergenceForm::mps);
+  const auto q = solve_cantilever({.form = RotationDivergenceForm::quadratic});
+  const auto m = solve_cantilever({.form = RotationDivergenceForm::mps});
   EXPECT_LT(q.l2_error, m.l2_error);
 }
 

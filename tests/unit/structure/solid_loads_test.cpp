@@ -3,7 +3,11 @@
 
 #include <cmath>
 
+#include "ryushi/case/particle_setup.hpp"
+#include "ryushi/core/error.hpp"
+#include "ryushi/io/case_reader.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
+#include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/exact_solutions.hpp"
 #include "ryushi/structure/traction_load.hpp"
 
@@ -83,6 +87,114 @@ TEST(ExactSolutions, TimoshenkoTipAndKirschHole) {
   EXPECT_NEAR(plate.displacement(Vec<2>(0, 1)).y(), -1e-3, 1e-12);
   EXPECT_NEAR(plate.displacement(Vec<2>(5, 0)).x(), 5.5248e-3, 1e-7);
   EXPECT_NEAR(plate.stress(Vec<2>(0, 1))[0], 3.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace ryushi::structure
+
+namespace ryushi::structure {
+namespace {
+
+/// A quarter ring a <= r <= b under internal pressure p: the hole particles get the radial
+/// normal n = -(x - c)/|x - c| (out of the body, into the hole) and t = -p n; a particle on the
+/// hole and on the flat face y = 0 with a traction too gets the combined normal.
+std::string ring_case(const std::string& boundaries) {
+  return R"(
+[simulation]
+dimension = 2
+solver = "static_solid"
+particle_spacing = 0.1
+domain_min = [-2.0, -2.0]
+domain_max = [2.0, 2.0]
+[materials.steel]
+model = "elastic"
+density = 7800.0
+young = 2.0e11
+poisson = 0.3
+[bodies.ring]
+kind = "solid"
+material = "steel"
+lattice_offset = [0.0, 0.0]
+shape = { type = "annulus", center = [0.0, 0.0], inner_radius = 0.5, outer_radius = 1.0 }
+)" + boundaries;
+}
+
+struct RingLoads {
+  cases::ParticleSetup<2> setup;
+  SolidLoads<2> loads;
+};
+
+RingLoads ring_loads(const std::string& boundaries) {
+  const auto spec = io::parse_case(ring_case(boundaries), "ring.toml", {});
+  RingLoads r{cases::build_particles<2>(spec), {}};
+  const auto c = elastic_constants<2>(2e11, 0.3, false);
+  const Index n = r.setup.particles.local_count();
+  std::vector<const ElasticConstants*> material(static_cast<std::size_t>(n), &c);
+  std::vector<Real> density(static_cast<std::size_t>(n), 7800.0);
+  r.loads = build_solid_loads<2>(spec, r.setup.particles, material, density, 0.1);
+  return r;
+}
+
+TEST(SolidLoads, RadialNormalAndPressureOnAHole) {
+  const auto [setup, loads] = ring_loads(R"(
+[boundary.bore]
+type = "traction"
+normal_from = "radial_inward"
+center = [0.0, 0.0]
+pressure = 1.0e6
+region = { shape = { type = "circle", center = [0.0, 0.0], radius = 0.56 } }
+)");
+  const auto& x = setup.particles.get<ryushi::field::Position>();
+  int on_bore = 0;
+  for (std::size_t i = 0; i < loads.traction.size(); ++i) {
+    if (x[i].norm() >= 0.56) {
+      EXPECT_EQ(loads.traction_normal[i].squaredNorm(), 0.0);
+      continue;
+    }
+    ++on_bore;
+    const Vec<2> n = -x[i] / x[i].norm();
+    EXPECT_LT((loads.traction_normal[i] - n).norm(), 1e-14);
+    EXPECT_LT((loads.traction[i] - (-1.0e6) * n).norm(), 1e-6);
+    EXPECT_LT((loads.traction_force[i] - loads.traction[i] * 0.1 / (0.1 * 0.1)).norm(), 1e-3);
+  }
+  EXPECT_GT(on_bore, 10);
+}
+
+TEST(SolidLoads, CornerOfTwoTractionFacesGetsTheCombinedNormal) {
+  // Traction-free hole and a flat traction face on y < 0.05 (the lattice row y = 0).
+  const auto [setup, loads] = ring_loads(R"(
+[boundary.bore]
+type = "traction"
+normal_from = "radial_inward"
+center = [0.0, 0.0]
+region = { shape = { type = "circle", center = [0.0, 0.0], radius = 0.56 } }
+[boundary.face]
+type = "traction"
+normal = [0.0, -1.0]
+value = [0.0, -2.0e6]
+region = { shape = { type = "rectangle", min = [0.45, -0.05], max = [1.1, 0.05] } }
+)");
+  const auto& x = setup.particles.get<ryushi::field::Position>();
+  bool found = false;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::abs(x[i].x() - 0.5) < 1e-12 && std::abs(x[i].y()) < 1e-12) {
+      found = true;  // n1 = (-1, 0) (hole), n2 = (0, -1): N = (-1, -1), t = (0 + (0, -2e6))/sqrt(2)
+      EXPECT_LT((loads.traction_normal[i] - Vec<2>(-1, -1) / std::sqrt(2.0)).norm(), 1e-14);
+      EXPECT_LT((loads.traction[i] - Vec<2>(0, -2e6) / std::sqrt(2.0)).norm(), 1e-6);
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(SolidLoads, TractionNeedsExactlyOneNormal) {
+  for (const char* keys : {"value = [1.0, 0.0]\n", "normal = [1.0, 0.0]\nnormal_from = \"radial_inward\"\ncenter = [0.0, 0.0]\n"}) {
+    try {
+      ring_loads(std::string("[boundary.bore]\ntype = \"traction\"\n") + keys +
+                 "region = { shape = { type = \"circle\", center = [0.0, 0.0], radius = 0.56 } }\n");
+      FAIL() << "expected InputError for " << keys;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("exactly one of 'normal'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,140 @@
+// One timed static-solid solve on a cantilever lattice, printed as one CSV line (run by
+// bench/solid_scaling.sh, which loops over sizes and solvers, one process per case so the peak
+// memory is that of the case, and fits the exponent of time vs N).
+//
+// Beam: square (cubic) lattice l0 = 1, length : depth (: width) = 4 : 1 (: 1), re = 2.1 l0,
+// three clamp columns at x < 0 with u = 0 prescribed, a downward load on the tip face x = L
+// (a body force on its particles), E = 2e5 Pa, nu = 0.3.
+//
+//   bench_solid DIM PARTICLES SOLVER ELIMINATE [key=value ...]
+//     keys: tolerance, strong_threshold, aggressive_levels, nodal (0/1), threads
+//   columns: dim,particles,unknowns,nnz,solver,eliminate,bonds_s,assembly_s,elimination_s,
+//            setup_s,solve_s,iterations,residual,total_s,cpu_s,peak_mib
+//   (total_s: wall time of assembly + elimination + setup + solve; cpu_s: CPU time of the same,
+//   all threads: on a loaded machine the better measure of the work)
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/kernels/lattice_constants.hpp"
+#include "ryushi/structure/elastic_constants.hpp"
+#include "ryushi/structure/solid_solve.hpp"
+
+namespace {
+
+using namespace ryushi;
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// User + system CPU seconds of this process so far (all threads).
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// VmHWM of this process in MiB (0 if /proc is not there).
+double peak_mib() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+template <int dim>
+int run(long particles, const linsolve::SolverParams& params, bool eliminate) {
+  // depth (and width) d, length 4 d: particles = 4 d^dim (+ the clamp columns).
+  const int d = std::max(3, static_cast<int>(std::lround(std::pow(particles / 4.0, 1.0 / dim))));
+  const int nx = 4 * d, clamp = 3;
+  std::vector<Vec<dim>> x;
+  for (int k = 0; k < (dim == 3 ? d : 1); ++k)
+    for (int j = 0; j < d; ++j)
+      for (int i = -clamp; i < nx; ++i) {
+        Vec<dim> p;
+        p[0] = i;
+        p[1] = j;
+        if constexpr (dim == 3) p[2] = k;
+        x.push_back(p);
+      }
+  const auto n = x.size();
+  const Real re = 2.1;
+  auto t0 = std::chrono::steady_clock::now();
+  const auto bonds = neighbors::BondList<dim>::from_positions(x, re);
+  const double bonds_s = since(t0);
+  const auto c = structure::elastic_constants<dim>(2e5, 0.3, false);
+  structure::SolidSystemInput<dim> in;
+  in.x = x;
+  in.bonds = &bonds;
+  in.unknown = structure::number_unknowns(std::vector<bool>(n, true));
+  in.mu.assign(n, c.mu);
+  in.lambda.assign(n, c.lambda);
+  in.body_force.assign(n, Vec<dim>::Zero());
+  in.fixed.assign(n, 0);
+  in.fixed_value.assign(n, Vec<dim>::Zero());
+  in.re = re;
+  in.n0 = kernels::lattice_constants<dim>(re, 1).n0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (x[i][0] < 0) in.fixed[i] = (1u << dim) - 1;
+    if (x[i][0] > nx - 1.5) in.body_force[i][1] = -1.0;
+  }
+  t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_seconds();
+  const auto sys = structure::assemble_solid_system<dim>(in);
+  const double assembly_s = since(t0);
+  const auto r = structure::solve_solid_system<dim>(sys, params, eliminate);
+  const double total = assembly_s + r.elimination_seconds + r.report.setup_seconds + r.report.solve_seconds;
+  fmt::print("{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{:.2e},{:.3f},{:.3f},{:.0f}\n", dim, n, r.unknowns,
+             r.nonzeros, params.type, eliminate ? 1 : 0, bonds_s, assembly_s, r.elimination_seconds,
+             r.report.setup_seconds, r.report.solve_seconds, r.report.iterations, r.report.residual, total,
+             cpu_seconds() - cpu0, peak_mib());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: bench_solid DIM PARTICLES SOLVER ELIMINATE(0|1) [key=value ...]\n");
+    return 2;
+  }
+  linsolve::SolverParams params;
+  params.type = argv[3];
+  params.tolerance = 1e-8;
+  params.system_name = "static solid 'bench'";
+  const int dim = std::atoi(argv[1]);
+  params.amg_strong_threshold = dim == 3 ? 0.5 : 0.25;
+  for (int a = 5; a < argc; ++a) {
+    const std::string kv = argv[a];
+    const auto eq = kv.find('=');
+    const std::string key = kv.substr(0, eq), value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+    if (key == "tolerance") params.tolerance = std::stod(value);
+    else if (key == "strong_threshold") params.amg_strong_threshold = std::stod(value);
+    else if (key == "aggressive_levels") params.amg_aggressive_levels = std::stoi(value);
+    else if (key == "nodal") params.amg_nodal = value == "1";
+    else if (key == "threads") set_num_threads(std::stoi(value));
+    else {
+      std::fprintf(stderr, "bench_solid: unknown key '%s'\n", key.c_str());
+      return 2;
+    }
+  }
+  try {
+    const long particles = std::atol(argv[2]);
+    const bool eliminate = std::string(argv[4]) == "1";
+    return dim == 3 ? run<3>(particles, params, eliminate) : run<2>(particles, params, eliminate);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_solid: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,46 @@
+#pragma once
+// MpsFluidParams: the validated settings of the semi-implicit MPS fluid (solver "mps_fluid"),
+// gathered once from the case: the fluid's material, gravity, the [mps] radii and threshold and
+// the [mps_fluid] table. Every stage of the step reads the part it needs.
+#include <string>
+
+#include "ryushi/io/case_spec.hpp"
+#include "ryushi/linsolve/linear_solver.hpp"
+
+namespace ryushi::fluid {
+
+template <int dim>
+struct MpsFluidParams {
+  Real density = 1000;          ///< rho, kg/m^3
+  Real viscosity = 0;           ///< nu, m^2/s
+  Vec<dim> gravity = Vec<dim>::Zero();  ///< m/s^2
+  Real beta = 0.97;             ///< free surface where n_i < beta n0
+  std::string pressure_source = "number_density";
+  Real relaxation = 0.05;       ///< gamma of the mixed source
+  Real source_relaxation = 0.2; ///< factor on the number_density source (1 = Koshizuka & Oka 1996)
+  Real compressibility = 0;     ///< Pa^-1
+  bool clamp_negative_pressure = true;
+  Real collision_distance = 0.5;  ///< units of l0
+  Real restitution = 0.2;
+  Real fixed_time_step = 0;     ///< s; 0 = from courant and diffusion_number
+  Real courant = 0.2;
+  Real diffusion_number = 0.2;
+  Real end_time = 0;            ///< s: the last step is shortened to land on it
+  linsolve::SolverParams solver; ///< pressure solve (type, tolerance, max_iterations)
+};
+
+/// The fluid settings of a case. InputError (naming the file and key) when the case has no
+/// fluid body, a fluid body's material is not a "fluid", or fluid bodies use materials of
+/// different density or viscosity (one fluid per case, for now).
+template <int dim>
+MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec);
+
+}  // namespace ryushi::fluid
+
+namespace ryushi::fluid {
+
+/// Particles that carry a pressure: fluid and wall (wall particles take part in the pressure
+/// solve). Dummy particles behind the walls only count toward the number density.
+constexpr bool has_pressure(Kind k) { return k == Kind::fluid || k == Kind::wall; }
+
+}  // namespace ryushi::fluid

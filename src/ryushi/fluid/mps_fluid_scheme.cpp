@@ -1,0 +1,138 @@
+#include "ryushi/fluid/mps_fluid_scheme.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/fluid/collision.hpp"
+#include "ryushi/fluid/explicit_step.hpp"
+#include "ryushi/fluid/free_surface.hpp"
+#include "ryushi/fluid/pressure_gradient.hpp"
+#include "ryushi/fluid/pressure_poisson.hpp"
+#include "ryushi/fluid/time_step.hpp"
+#include "ryushi/linsolve/solver_registry.hpp"
+#include "ryushi/operators/number_density.hpp"
+
+namespace ryushi::fluid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+template <int dim>
+void update_number_density(cases::Context<dim>& ctx, Real beta) {
+  auto& n = ctx.particles.template get<field::NumberDensity>();
+  operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
+  mark_free_surface<dim>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, beta});
+}
+
+/// NumericalError naming the first fluid particle with a non-finite position, velocity or pressure.
+template <int dim>
+void check_fluid_finite(const cases::Context<dim>& ctx, long step, Real time) {
+  const auto& s = ctx.particles;
+  const auto& kind = s.template get<field::ParticleKind>();
+  const auto& x = s.template get<field::Position>();
+  const auto& u = s.template get<field::Velocity>();
+  const auto& p = s.template get<field::Pressure>();
+  const Index n = s.local_count();
+  const Index bad = parallel_max(n, Index{-1}, [&](Index i) -> Index {
+    const auto k = static_cast<std::size_t>(i);
+    const bool ok = kind[k] != Kind::fluid || (x[k].allFinite() && u[k].allFinite() && std::isfinite(p[k]));
+    return ok ? Index{-1} : n - i;  // the largest value marks the first bad particle
+  });
+  if (bad < 0) return;
+  const auto k = static_cast<std::size_t>(n - bad);
+  std::string where;
+  for (int a = 0; a < dim; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", x[k][a]);
+  throw NumericalError(fmt::format(
+      "solver 'mps_fluid': step {} (t = {:.6g} s): particle {} (id {}) at ({}) has a non-finite "
+      "velocity, position or pressure (pressure {}); try a smaller time step or Courant number",
+      step, time, n - bad, s.template get<field::Id>()[k], where, p[k]));
+}
+
+}  // namespace
+
+template <int dim>
+MpsFluidScheme<dim>::MpsFluidScheme(const io::CaseSpec& spec)
+    : params_(fluid_params<dim>(spec)),
+      source_(make_pressure_source<dim>(params_.pressure_source)),
+      solver_(linsolve::make_linear_solver(params_.solver)) {}
+
+template <int dim>
+void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
+  ctx.particles.template add<field::Velocity>();
+  ctx.particles.template add<field::Pressure>();
+  ctx.particles.template add<field::NumberDensity>();
+  ctx.update_neighbors();
+  update_number_density<dim>(ctx, params_.beta);
+}
+
+template <int dim>
+Real MpsFluidScheme<dim>::step(cases::Context<dim>& ctx) {
+  const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time);
+  const std::string when = fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
+
+  auto t0 = Clock::now();
+  ctx.update_neighbors();
+  seconds_neighbors_ += seconds_since(t0);
+
+  t0 = Clock::now();
+  predict<dim>(ctx, params_, dt);
+  collisions_ += static_cast<double>(collide<dim>(ctx, params_, dt));
+  seconds_explicit_ += seconds_since(t0);
+
+  t0 = Clock::now();
+  ctx.update_neighbors();
+  seconds_neighbors_ += seconds_since(t0);
+
+  t0 = Clock::now();
+  update_number_density<dim>(ctx, params_.beta);
+  std::vector<Real> b(static_cast<std::size_t>(ctx.particles.local_count()), 0.0);
+  source_->compute(ctx, params_, dt, b);
+  const PressureSystem system = assemble_pressure_system<dim>(ctx, params_, dt, b);
+  seconds_assembly_ += seconds_since(t0);
+
+  t0 = Clock::now();
+  last_solve_ = solve_pressure<dim>(ctx, params_, system, *solver_, when);
+  seconds_solve_ += seconds_since(t0);
+
+  t0 = Clock::now();
+  correct<dim>(ctx, params_, dt);
+  check_fluid_finite<dim>(ctx, ctx.step + 1, ctx.time + dt);
+  seconds_explicit_ += seconds_since(t0);
+
+  ++steps_;
+  iterations_sum_ += last_solve_.iterations;
+  iterations_max_ = std::max(iterations_max_, last_solve_.iterations);
+  residual_max_ = std::max<double>(residual_max_, last_solve_.residual);
+  unknowns_max_ = std::max<double>(unknowns_max_, static_cast<double>(system.particle_of.size()));
+  dt_min_ = steps_ == 1 ? dt : std::min<double>(dt_min_, dt);
+  dt_max_ = std::max<double>(dt_max_, dt);
+  return dt;
+}
+
+template <int dim>
+std::map<std::string, double> MpsFluidScheme<dim>::statistics() const {
+  return {{"pressure_iterations_mean", steps_ > 0 ? iterations_sum_ / static_cast<double>(steps_) : 0.0},
+          {"pressure_iterations_max", iterations_max_},
+          {"pressure_residual_max", residual_max_},
+          {"pressure_unknowns_max", unknowns_max_},
+          {"collisions", collisions_},
+          {"time_step_min", dt_min_},
+          {"time_step_max", dt_max_},
+          {"seconds_neighbor_search", seconds_neighbors_},
+          {"seconds_explicit", seconds_explicit_},
+          {"seconds_assembly", seconds_assembly_},
+          {"seconds_pressure_solve", seconds_solve_}};
+}
+
+template class MpsFluidScheme<2>;
+template class MpsFluidScheme<3>;
+
+}  // namespace ryushi::fluid

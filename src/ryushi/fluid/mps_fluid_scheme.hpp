@@ -1,0 +1,55 @@
+#pragma once
+// Solver "mps_fluid": the semi-implicit MPS step for incompressible flow with a free surface
+// (Koshizuka & Oka 1996; method.md section 1, references.md 11). One step:
+//   1. dt from the Courant and viscous limits, or fixed (time_step.hpp);
+//   2. neighbours at x^k; viscosity + gravity explicit, prediction u*, x* (explicit_step.hpp);
+//   3. collision model (collision.hpp);
+//   4. neighbours at x*, number density n*_i (8), free surface n*_i < beta n0;
+//   5. pressure source (pressure_source.hpp: "number_density" or "mixed") and the pressure
+//      Poisson equation over fluid + wall particles, solved by the linear-solver interface
+//      (pressure_poisson.hpp; cg_ic by default);
+//   6. minimum-form pressure gradient, velocity and position correction (pressure_gradient.hpp);
+//   7. check: a NaN/infinity is a NumericalError naming the step, the particle and its id.
+// Only fluid particles move (walls are fixed in this slice).
+// statistics(): pressure_iterations_mean/max, pressure_residual_max, pressure_unknowns_max,
+// collisions, time_step_min/max, and the seconds of neighbour search, explicit part,
+// assembly (source + matrix) and pressure solve.
+#include <memory>
+
+#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/fluid/fluid_params.hpp"
+#include "ryushi/fluid/pressure_source.hpp"
+#include "ryushi/linsolve/linear_solver.hpp"
+
+namespace ryushi::fluid {
+
+template <int dim>
+class MpsFluidScheme final : public cases::TimeScheme<dim> {
+ public:
+  /// InputError for a case the fluid cannot run (no fluid body, not a fluid material, ...).
+  explicit MpsFluidScheme(const io::CaseSpec& spec);
+  void initialize(cases::Context<dim>& ctx) override;
+  bool transient() const override { return true; }
+  Real step(cases::Context<dim>& ctx) override;
+  std::map<std::string, double> statistics() const override;
+
+  /// The report of the last pressure solve.
+  const linsolve::SolveReport& last_solve() const { return last_solve_; }
+
+ private:
+  MpsFluidParams<dim> params_;
+  std::unique_ptr<PressureSource<dim>> source_;
+  std::unique_ptr<linsolve::LinearSolver> solver_;
+  linsolve::SolveReport last_solve_;
+  // Running statistics.
+  long steps_ = 0;
+  double iterations_sum_ = 0;
+  int iterations_max_ = 0;
+  double residual_max_ = 0;
+  double unknowns_max_ = 0;
+  double collisions_ = 0;
+  double dt_min_ = 0, dt_max_ = 0;
+  double seconds_neighbors_ = 0, seconds_explicit_ = 0, seconds_assembly_ = 0, seconds_solve_ = 0;
+};
+
+}  // namespace ryushi::fluid

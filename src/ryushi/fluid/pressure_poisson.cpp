@@ -1,0 +1,172 @@
+#include "ryushi/fluid/pressure_poisson.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/kernels/weight.hpp"
+
+namespace ryushi::fluid {
+namespace {
+
+/// f(j, w_ij) for each neighbour j with a pressure and w_ij > 0 at the Laplacian radius.
+template <int dim, class F>
+void for_each_pressure_neighbor(const cases::Context<dim>& ctx, Index i, F&& f) {
+  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& x = ctx.particles.template get<field::Position>();
+  const Real re = ctx.laplacian.re;
+  const auto k = static_cast<std::size_t>(i);
+  for (const Index j : ctx.neighbors.of(i)) {
+    const auto l = static_cast<std::size_t>(j);
+    if (!has_pressure(kind[l])) continue;
+    const Real w = kernels::weight((x[l] - x[k]).norm(), re);
+    if (w > 0) f(j, w);
+  }
+}
+
+/// Roles: surface / unknown by number density, then (alpha = 0) the unknowns without a path to
+/// a surface particle become isolated. Breadth-first from the unknowns next to the surface.
+template <int dim>
+void classify(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, PressureSystem& sys) {
+  const Index n = ctx.particles.local_count();
+  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& nd = ctx.particles.template get<field::NumberDensity>();
+  const Real threshold = params.beta * ctx.number_density.lattice.n0;
+  sys.role.assign(static_cast<std::size_t>(n), PressureRole::none);
+  for (Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (has_pressure(kind[k])) sys.role[k] = nd[k] < threshold ? PressureRole::surface : PressureRole::unknown;
+  }
+  if (params.compressibility > 0) return;
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(n), 0);
+  std::vector<Index> queue;
+  for (Index i = 0; i < n; ++i) {
+    if (sys.role[static_cast<std::size_t>(i)] != PressureRole::unknown) continue;
+    bool next_to_surface = false;
+    for_each_pressure_neighbor<dim>(ctx, i, [&](Index j, Real) {
+      next_to_surface = next_to_surface || j >= n || sys.role[static_cast<std::size_t>(j)] == PressureRole::surface;
+    });
+    if (next_to_surface) {
+      reached[static_cast<std::size_t>(i)] = 1;
+      queue.push_back(i);
+    }
+  }
+  for (std::size_t q = 0; q < queue.size(); ++q)
+    for_each_pressure_neighbor<dim>(ctx, queue[q], [&](Index j, Real) {
+      const auto l = static_cast<std::size_t>(j);
+      if (j < n && sys.role[l] == PressureRole::unknown && !reached[l]) {
+        reached[l] = 1;
+        queue.push_back(j);
+      }
+    });
+  for (Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (sys.role[k] == PressureRole::unknown && !reached[k]) sys.role[k] = PressureRole::isolated;
+  }
+}
+
+}  // namespace
+
+template <int dim>
+PressureSystem assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
+                                        Real dt, std::span<const Real> b) {
+  PressureSystem sys;
+  const Index n = ctx.particles.local_count();
+  classify<dim>(ctx, params, sys);
+  sys.row.assign(static_cast<std::size_t>(n), -1);
+  for (Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (sys.role[k] == PressureRole::surface) ++sys.surface_count;
+    if (sys.role[k] == PressureRole::isolated) ++sys.isolated_count;
+    if (sys.role[k] != PressureRole::unknown) continue;
+    sys.row[k] = static_cast<Index>(sys.particle_of.size());
+    sys.particle_of.push_back(i);
+  }
+  const auto rows = static_cast<Index>(sys.particle_of.size());
+  const Real c = 2 * Real(dim) / (ctx.laplacian.lattice.lambda0 * ctx.laplacian.lattice.n0);
+  const Real diagonal_shift = params.compressibility * params.density / (dt * dt);
+  auto is_unknown = [&](Index j) { return j < n && sys.row[static_cast<std::size_t>(j)] >= 0; };
+
+  // Pass 1: row lengths (the diagonal plus the unknown neighbours); pass 2: entries in column
+  // order (rows follow particle order and neighbour lists are sorted, so columns ascend).
+  std::vector<int> length(static_cast<std::size_t>(rows), 0);
+  parallel_for(rows, [&](Index r) {
+    int count = 1;
+    for_each_pressure_neighbor<dim>(ctx, sys.particle_of[static_cast<std::size_t>(r)],
+                                    [&](Index j, Real) { count += is_unknown(j) ? 1 : 0; });
+    length[static_cast<std::size_t>(r)] = count;
+  });
+  sys.matrix = linsolve::SparseMatrix(rows, rows);
+  std::int64_t nnz = 0;
+  for (const int l : length) nnz += l;
+  sys.matrix.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = sys.matrix.outerIndexPtr();
+  int* inner = sys.matrix.innerIndexPtr();
+  Real* value = sys.matrix.valuePtr();
+  outer[0] = 0;
+  for (Index r = 0; r < rows; ++r) outer[r + 1] = outer[r] + length[static_cast<std::size_t>(r)];
+  sys.rhs.resize(rows);
+  parallel_for(rows, [&](Index r) {
+    const Index i = sys.particle_of[static_cast<std::size_t>(r)];
+    int at = outer[r];
+    int diag_at = -1;
+    Real diag = diagonal_shift;
+    for_each_pressure_neighbor<dim>(ctx, i, [&](Index j, Real w) {
+      if (diag_at < 0 && j > i) diag_at = at++;
+      diag += c * w;
+      if (!is_unknown(j)) return;
+      inner[at] = sys.row[static_cast<std::size_t>(j)];
+      value[at] = -c * w;
+      ++at;
+    });
+    if (diag_at < 0) diag_at = at++;
+    inner[diag_at] = r;
+    value[diag_at] = diag;
+    sys.rhs[r] = b[static_cast<std::size_t>(i)];
+  });
+  return sys;
+}
+
+template <int dim>
+linsolve::SolveReport solve_pressure(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
+                                     const PressureSystem& sys, linsolve::LinearSolver& solver,
+                                     const std::string& when) {
+  auto& p = ctx.particles.template get<field::Pressure>();
+  const Index n = ctx.particles.local_count();
+  const auto rows = static_cast<Index>(sys.particle_of.size());
+  linsolve::SolveReport report;
+  report.converged = true;
+  linsolve::Vector solution(rows);
+  if (rows > 0) {
+    for (Index r = 0; r < rows; ++r) solution[r] = p[static_cast<std::size_t>(sys.particle_of[static_cast<std::size_t>(r)])];
+    const std::string system = fmt::format("{} at {} ({} unknowns)", params.solver.system_name, when, rows);
+    try {
+      solver.set_operator(sys.matrix);
+      report = solver.solve(sys.rhs, solution);
+    } catch (const SolverError& e) {
+      throw SolverError(fmt::format("{}: {}", system, e.what()));
+    }
+    linsolve::require_converged(report, system);
+  }
+  parallel_for(n, [&](Index i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Index r = sys.row[k];
+    Real value = r >= 0 ? solution[r] : 0;
+    if (params.clamp_negative_pressure && value < 0) value = 0;
+    p[k] = value;
+  });
+  return report;
+}
+
+template PressureSystem assemble_pressure_system<2>(const cases::Context<2>&, const MpsFluidParams<2>&, Real,
+                                                    std::span<const Real>);
+template PressureSystem assemble_pressure_system<3>(const cases::Context<3>&, const MpsFluidParams<3>&, Real,
+                                                    std::span<const Real>);
+template linsolve::SolveReport solve_pressure<2>(cases::Context<2>&, const MpsFluidParams<2>&, const PressureSystem&,
+                                                 linsolve::LinearSolver&, const std::string&);
+template linsolve::SolveReport solve_pressure<3>(cases::Context<3>&, const MpsFluidParams<3>&, const PressureSystem&,
+                                                 linsolve::LinearSolver&, const std::string&);
+
+}  // namespace ryushi::fluid

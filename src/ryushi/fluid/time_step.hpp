@@ -1,0 +1,25 @@
+#pragma once
+// Time step of the semi-implicit MPS fluid: simulation.time_step if given, else
+//
+//   dt = min( C l0 / max(u_max, sqrt(|g| l0)),   D l0^2 / nu )
+//
+// with the Courant number C (`courant`, default 0.2), the diffusion number D
+// (`diffusion_number`, default 0.2) of the explicit viscosity, and u_max the largest fluid
+// speed. The floor sqrt(|g| l0) on the speed bounds the first steps from rest (a particle
+// falling from rest for C sqrt(l0/|g|) covers C^2 l0 / 2). Either way the step is shortened
+// to land on end_time.
+#include "ryushi/case/context.hpp"
+#include "ryushi/fluid/fluid_params.hpp"
+
+namespace ryushi::fluid {
+
+/// Largest speed |u_i| of the fluid particles (needs field::Velocity).
+template <int dim>
+Real max_fluid_speed(const ParticleStore<dim>& particles);
+
+/// The next time step at time `time`. DomainError if no limit applies (no velocity scale,
+/// no gravity, no viscosity) and no fixed step is given.
+template <int dim>
+Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time);
+
+}  // namespace ryushi::fluid

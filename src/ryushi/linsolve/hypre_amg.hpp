@@ -1,0 +1,37 @@
+#pragma once
+// Krylov methods preconditioned by algebraic multigrid: hypre's BoomerAMG (one V-cycle per
+// application) inside hypre's own Krylov solvers, through the IJ interface.
+//
+//   gmres_amg      restarted GMRES (gmres_restart) + BoomerAMG     non-symmetric
+//   bicgstab_amg   BiCGSTAB + BoomerAMG                            non-symmetric
+//   cg_amg         preconditioned CG + BoomerAMG (symmetric V-cycle)   symmetric positive definite
+//
+// AMG: HMIS coarsening, extended+i interpolation (at most 4 entries per row), hybrid symmetric
+// Gauss-Seidel smoothing, SolverParams::amg_strong_threshold, amg_aggressive_levels. With
+// block_size > 1 (unknowns interleaved per node, row = node * block_size + component) the
+// systems approach: each component coarsened on its own couplings (num_functions), or with
+// amg_nodal the nodes coarsened as one. Optimal for M-matrix-like operators (Poisson, the
+// displacement-only elasticity system of solid_elimination.hpp): iterations nearly
+// independent of the mesh size, so cost grows like the number of non-zeros.
+//
+// Sequential: the matrix lives on one MPI rank (MPI_COMM_SELF). MPI is initialised on first
+// use if the program has not done so (no mpirun needed) and finalised at exit; hypre is built
+// without OpenMP on Debian, so the AMG runs on one thread. Residual check and restarts as in
+// iterative_solver.hpp: the true residual is computed after hypre stops, and the solve is
+// resumed from x while it is above the tolerance and falling (at most 5 passes).
+// Optional: built when CMake finds hypre (Debian libhypre-dev; RYUSHI_HAVE_HYPRE); otherwise
+// the factories throw InputError saying so.
+#include <memory>
+
+#include "ryushi/linsolve/linear_solver.hpp"
+
+namespace ryushi::linsolve {
+
+/// True when this build has hypre.
+bool hypre_available();
+
+std::unique_ptr<LinearSolver> make_gmres_amg(const SolverParams& params);
+std::unique_ptr<LinearSolver> make_bicgstab_amg(const SolverParams& params);
+std::unique_ptr<LinearSolver> make_cg_amg(const SolverParams& params);
+
+}  // namespace ryushi::linsolve

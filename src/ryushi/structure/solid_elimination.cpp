@@ -1,0 +1,161 @@
+#include "ryushi/structure/solid_elimination.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/linsolve/row_assembly.hpp"
+
+namespace ryushi::structure {
+
+namespace {
+
+constexpr std::int64_t no_problem = -1;
+
+/// Column of the (R, D) unknown `full` (c >= dim in its block) in G's row numbering.
+template <int dim>
+int rd_index(int full) {
+  using B = SolidBlock<dim>;
+  return full / B::size * (B::size - dim) + (full % B::size - dim);
+}
+
+template <int dim>
+int u_index(int full) {
+  using B = SolidBlock<dim>;
+  return full / B::size * dim + full % B::size;
+}
+
+}  // namespace
+
+template <int dim>
+EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys) {
+  using B = SolidBlock<dim>;
+  constexpr int nrd = B::size - dim;
+  const SparseMatrix& A = sys.matrix;
+  if (A.rows() != A.cols() || A.rows() % B::size != 0 || sys.rhs.size() != A.rows())
+    throw SolverError(fmt::format("static solid: eliminating R and D needs a square system of {} unknowns per "
+                                  "particle and a matching right-hand side; got {} x {}, rhs {}",
+                                  B::size, A.rows(), A.cols(), sys.rhs.size()));
+  const auto blocks = static_cast<Index>(A.rows() / B::size);
+  const Eigen::Index nu = static_cast<Eigen::Index>(blocks) * dim;
+  EliminatedSolidSystem out;
+
+  // G and g from the R and D rows: (R, D)_row = (rhs - sum_u a u) / diag. A row that breaks the
+  // form is recorded per particle (no throw inside the parallel loop) and reported after.
+  std::vector<std::int64_t> bad_row(static_cast<std::size_t>(blocks), no_problem);
+  out.recovery_offset.resize(static_cast<Eigen::Index>(blocks) * nrd);
+  out.recovery = linsolve::assemble_row_blocks(blocks, nrd, nu, [&](Index k, linsolve::RowBlockSink& sink) {
+    for (int c = 0; c < nrd; ++c) {
+      const int row = k * B::size + dim + c;
+      Real diag = 0;
+      bool other = false;
+      for (SparseMatrix::InnerIterator it(A, row); it; ++it) {
+        const int col = static_cast<int>(it.col());
+        if (col == row) diag = it.value();
+        else if (col % B::size >= dim) other = other || it.value() != 0;
+      }
+      if (other || diag == 0 || !std::isfinite(diag)) {
+        if (bad_row[static_cast<std::size_t>(k)] == no_problem) bad_row[static_cast<std::size_t>(k)] = row;
+        continue;
+      }
+      for (SparseMatrix::InnerIterator it(A, row); it; ++it) {
+        const int col = static_cast<int>(it.col());
+        if (col % B::size < dim) sink.add(c, u_index<dim>(col), -it.value() / diag);
+      }
+      out.recovery_offset[static_cast<Eigen::Index>(k) * nrd + c] = sys.rhs[row] / diag;
+    }
+  });
+  for (Index k = 0; k < blocks; ++k)
+    if (const auto row = bad_row[static_cast<std::size_t>(k)]; row != no_problem) {
+      const bool rotation = row % B::size < B::divergence;
+      const Index particle = sys.particle_of.size() == static_cast<std::size_t>(blocks)
+                                 ? sys.particle_of[static_cast<std::size_t>(k)] : k;
+      throw SolverError(fmt::format(
+          "static solid: cannot eliminate R and D: the {} row {} (solid particle {}) is not of the form "
+          "'{} - sum_j c_ij . u_j = g' (its own diagonal is missing or zero, or it has a non-zero on another "
+          "R or D column)", rotation ? "rotation" : "divergence", row, particle, rotation ? "R_i" : "D_i"));
+    }
+
+  // K = A_uu + A_uRD G, row by row with a dense accumulator per thread (a row of K gathers about
+  // 26 rows of G in 2D); columns sorted, explicit zeros kept.
+  std::vector<linsolve::ChunkRows> chunks(static_cast<std::size_t>(std::max(1, num_threads())));
+  out.rhs.resize(nu);
+  const SparseMatrix& G = out.recovery;
+  const int used = parallel_chunks(blocks, [&](Index begin, Index end, int chunk) {
+    auto& rows = chunks[static_cast<std::size_t>(chunk)];
+    std::vector<Real> acc(static_cast<std::size_t>(nu), 0);
+    std::vector<std::int64_t> mark(static_cast<std::size_t>(nu), -1);
+    std::vector<int> touched;
+    for (Index k = begin; k < end; ++k)
+      for (int a = 0; a < dim; ++a) {
+        const int row = k * B::size + a;
+        const std::int64_t tag = static_cast<std::int64_t>(k) * dim + a;
+        touched.clear();
+        auto add = [&](int col, Real v) {
+          const auto cc = static_cast<std::size_t>(col);
+          if (mark[cc] != tag) {
+            mark[cc] = tag;
+            acc[cc] = 0;
+            touched.push_back(col);
+          }
+          acc[cc] += v;
+        };
+        Real b = sys.rhs[row];
+        for (SparseMatrix::InnerIterator it(A, row); it; ++it) {
+          const int col = static_cast<int>(it.col());
+          if (col % B::size < dim) {
+            add(u_index<dim>(col), it.value());
+          } else {
+            const int g = rd_index<dim>(col);
+            b -= it.value() * out.recovery_offset[g];
+            for (SparseMatrix::InnerIterator jt(G, g); jt; ++jt)
+              add(static_cast<int>(jt.col()), it.value() * jt.value());
+          }
+        }
+        out.rhs[tag] = b;
+        std::sort(touched.begin(), touched.end());
+        for (const int col : touched) {
+          rows.column.push_back(col);
+          rows.value.push_back(acc[static_cast<std::size_t>(col)]);
+        }
+        rows.length.push_back(static_cast<int>(touched.size()));
+      }
+  });
+  chunks.resize(static_cast<std::size_t>(used));
+  out.matrix = linsolve::merge_chunk_rows(nu, nu, chunks);
+  return out;
+}
+
+template <int dim>
+DenseVector recover_full_solution(const EliminatedSolidSystem& e, const DenseVector& u) {
+  using B = SolidBlock<dim>;
+  constexpr int nrd = B::size - dim;
+  if (u.size() != e.matrix.rows())
+    throw SolverError(fmt::format("static solid: back-substitution of R and D got {} displacements, the "
+                                  "eliminated system has {}", u.size(), e.matrix.rows()));
+  const auto blocks = static_cast<Index>(u.size() / dim);
+  DenseVector v(static_cast<Eigen::Index>(blocks) * B::size);
+  parallel_for(blocks, [&](Index k) {
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) v[o + a] = u[static_cast<Eigen::Index>(k) * dim + a];
+    for (int c = 0; c < nrd; ++c) {
+      const int g = k * nrd + c;
+      Real s = e.recovery_offset[g];
+      for (SparseMatrix::InnerIterator it(e.recovery, g); it; ++it) s += it.value() * u[it.col()];
+      v[o + dim + c] = s;
+    }
+  });
+  return v;
+}
+
+template EliminatedSolidSystem eliminate_rotation_divergence<2>(const SolidSystem&);
+template EliminatedSolidSystem eliminate_rotation_divergence<3>(const SolidSystem&);
+template DenseVector recover_full_solution<2>(const EliminatedSolidSystem&, const DenseVector&);
+template DenseVector recover_full_solution<3>(const EliminatedSolidSystem&, const DenseVector&);
+
+}  // namespace ryushi::structure

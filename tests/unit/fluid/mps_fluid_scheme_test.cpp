@@ -1,0 +1,124 @@
+// Solver "mps_fluid" through a case file: rest stays rest, hydrostatic pressure after settling,
+// clear errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "ryushi/case/particle_run.hpp"
+#include "ryushi/core/error.hpp"
+#include "ryushi/io/case_reader.hpp"
+
+namespace ryushi::fluid {
+namespace {
+
+std::string tank_case(const std::string& gravity, const std::string& end_time, const std::string& extra = "") {
+  return R"(
+[simulation]
+dimension = 2
+solver = "mps_fluid"
+particle_spacing = 0.01
+end_time = )" + end_time + R"(
+domain_min = [-0.1, -0.1]
+domain_max = [0.3, 0.3]
+gravity = )" + gravity + R"(
+[output]
+picture = false
+[materials.water]
+model = "fluid"
+density = 1000.0
+kinematic_viscosity = 1e-6
+[bodies.water]
+kind = "fluid"
+material = "water"
+shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.1] }
+[bodies.tank]
+kind = "wall"
+placement = "outside"
+wall_layers = 2
+dummy_layers = 2
+open_sides = ["ymax"]
+shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.2] }
+)" + extra;
+}
+
+struct Finished {
+  std::unique_ptr<cases::Simulation> sim;
+  io::RunSummary summary;
+  const cases::Context<2>& ctx() const { return dynamic_cast<const cases::ParticleRun<2>&>(*sim).context(); }
+};
+
+Finished run_case(const std::string& text, const std::string& name) {
+  Finished f;
+  f.sim = cases::make_simulation(io::parse_case(text, name + ".toml", {}));
+  std::ostringstream log;
+  cases::RunOptions options;
+  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_fluid_" + name);
+  options.progress = false;
+  options.log = &log;
+  f.summary = f.sim->run(options).summary;
+  return f;
+}
+
+TEST(MpsFluidScheme, FluidAtRestWithoutGravityStaysAtRest) {
+  // No gravity, no motion: the number-density source is zero up to round-off, so after 10
+  // steps every particle is where it started and at rest (to round-off).
+  std::string text = tank_case("[0.0, 0.0]", "0.01");
+  text.replace(text.find("end_time"), 8, "time_step = 0.001\nend_time");
+  const auto f = run_case(text, "rest");
+  const auto& s = f.ctx().particles;
+  const auto& u = s.get<field::Velocity>();
+  const auto& p = s.get<field::Pressure>();
+  EXPECT_EQ(f.summary.steps, 10);
+  for (Index i = 0; i < s.local_count(); ++i) {
+    EXPECT_LT(u[i].norm(), 1e-12) << "particle " << i;
+    EXPECT_LT(std::abs(p[i]), 1e-6) << "particle " << i;
+  }
+}
+
+TEST(MpsFluidScheme, HydrostaticBottomPressureAfterFirstTenthSecond) {
+  // 10 x 10 particles, H = 0.1 m, fixed dt = 1 ms, 0.1 s. The bottom row (y = l0/2) must carry
+  // rho g (H - y) with the free surface between the top row (P = 0 there, y = H - l0/2) and
+  // H: rho g (H - l0) < P < rho g H. (Longer runs grow spurious motion; see the fluid notes.)
+  std::string text = tank_case("[0.0, -9.81]", "0.1");
+  text.replace(text.find("end_time"), 8, "time_step = 0.001\nend_time");
+  const auto f = run_case(text, "hydrostatic");
+  const auto& s = f.ctx().particles;
+  const auto& kind = s.get<field::ParticleKind>();
+  const auto& x = s.get<field::Position>();
+  const auto& u = s.get<field::Velocity>();
+  const auto& p = s.get<field::Pressure>();
+  Real bottom = 0, max_speed = 0;
+  int count = 0;
+  for (Index i = 0; i < s.local_count(); ++i) {
+    if (kind[i] != Kind::fluid) continue;
+    max_speed = std::max(max_speed, u[i].norm());
+    if (x[i].y() < 0.01 && x[i].x() > 0.02 && x[i].x() < 0.08) {
+      bottom += p[i];
+      ++count;
+    }
+  }
+  bottom /= count;
+  std::printf("bottom row pressure %.2f Pa (rho g H = 981), max speed %.3g m/s, %g steps\n", bottom, max_speed,
+              static_cast<double>(f.summary.steps));
+  EXPECT_GT(count, 4);
+  EXPECT_LT(max_speed, 0.02);
+  EXPECT_GT(bottom, 1000 * 9.81 * 0.09);
+  EXPECT_LT(bottom, 1000 * 9.81 * 0.1);
+  EXPECT_GT(f.summary.statistics.at("pressure_iterations_mean"), 0);
+}
+
+TEST(MpsFluidScheme, ErrorsNameTheProblem) {
+  try {
+    run_case(tank_case("[0.0, -9.81]", "0.05", "[mps_fluid]\nmax_iterations = 1\n"), "no_convergence");
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("pressure Poisson equation at step 1"), std::string::npos) << e.what();
+  }
+  std::string solid = tank_case("[0.0, -9.81]", "0.05");
+  solid.replace(solid.find("kind = \"fluid\""), 14, "kind = \"wall\" ");
+  EXPECT_THROW(run_case(solid, "no_fluid"), InputError);
+}
+
+}  // namespace
+}  // namespace ryushi::fluid

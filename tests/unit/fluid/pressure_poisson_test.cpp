@@ -1,0 +1,141 @@
+// The pressure Poisson matrix against its exact rows on a lattice, and the sources.
+#include <gtest/gtest.h>
+
+#include "unit/fluid/fluid_test_support.hpp"
+#include "ryushi/fluid/pressure_poisson.hpp"
+#include "ryushi/fluid/pressure_source.hpp"
+#include "ryushi/kernels/weight.hpp"
+#include "ryushi/linsolve/solver_registry.hpp"
+#include "ryushi/operators/number_density.hpp"
+
+namespace ryushi::fluid {
+namespace {
+
+void number_density(cases::Context<2>& ctx) {
+  auto& n = ctx.particles.get<field::NumberDensity>();
+  operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
+}
+
+TEST(PressurePoisson, RowsOnALatticeAreTheNegativeLaplacian) {
+  const Real l0 = 0.01;
+  auto ctx = test::lattice_context(16, 16, l0);
+  number_density(ctx);
+  const auto params = test::water();
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  const auto sys = assemble_pressure_system<2>(ctx, params, 1e-3, b);
+  // Boundary particles (n < 0.97 n0) are Dirichlet, the rest unknowns; the matrix is symmetric.
+  EXPECT_GT(sys.surface_count, 0);
+  EXPECT_EQ(sys.isolated_count, 0);
+  EXPECT_EQ(linsolve::max_asymmetry(sys.matrix), 0.0);
+  const Real c = 4 / (ctx.laplacian.lattice.lambda0 * ctx.laplacian.lattice.n0);
+  const auto& x = ctx.particles.get<field::Position>();
+  // Row of a particle whose Laplacian neighbourhood is all unknown: diagonal 2d/lambda0 (the
+  // neighbourhood sums to n0), off-diagonal -c w_ij, row sum 0; and A P = -lap P = -2 for
+  // P = y^2 / l0^2 * l0^2 exactly (the Laplacian is exact for quadratics on the lattice).
+  int checked = 0;
+  for (std::size_t r = 0; r < sys.particle_of.size(); ++r) {
+    const Index i = sys.particle_of[r];
+    bool all_unknown = true;
+    for (const Index j : ctx.neighbors.of(i))
+      if (kernels::weight((x[j] - x[i]).norm(), ctx.laplacian.re) > 0 && sys.row[j] < 0) all_unknown = false;
+    Real diag = 0, sum = 0, ap = 0;
+    for (linsolve::SparseMatrix::InnerIterator it(sys.matrix, static_cast<Eigen::Index>(r)); it; ++it) {
+      const Index j = sys.particle_of[static_cast<std::size_t>(it.col())];
+      if (j == i) diag = it.value();
+      else EXPECT_NEAR(it.value(), -c * kernels::weight((x[j] - x[i]).norm(), ctx.laplacian.re), 1e-9 * c);
+      sum += it.value();
+      ap += it.value() * (x[j].y() * x[j].y() + 3 * x[j].x());
+    }
+    if (!all_unknown) {
+      EXPECT_GT(sum, 0) << "a row next to the surface is diagonally dominant";
+      continue;
+    }
+    ++checked;
+    EXPECT_NEAR(diag, 4 / ctx.laplacian.lattice.lambda0, 1e-9 * diag);
+    EXPECT_NEAR(sum, 0, 1e-9 * diag);
+    EXPECT_NEAR(ap, -2.0, 1e-8);
+  }
+  EXPECT_GE(checked, 36);  // rows 5..10 at least (pairs at exactly re enter by round-off or not)
+}
+
+TEST(PressurePoisson, WallRowsTakePartDummiesDoNot) {
+  auto ctx = test::lattice_context(12, 10, 0.01, 2, 2);
+  number_density(ctx);
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  const auto sys = assemble_pressure_system<2>(ctx, test::water(), 1e-3, b);
+  const auto& kind = ctx.particles.get<field::ParticleKind>();
+  Index walls = 0;
+  for (Index i = 0; i < ctx.particles.local_count(); ++i) {
+    if (kind[i] == Kind::dummy) EXPECT_EQ(sys.role[i], PressureRole::none);
+    if (kind[i] == Kind::wall && sys.role[i] == PressureRole::unknown) ++walls;
+  }
+  EXPECT_GT(walls, 0);
+}
+
+TEST(PressurePoisson, ClosedGroupWithoutSurfaceIsIsolated) {
+  // With no free surface at all the block has no pressure level: every particle is isolated
+  // (P = 0), none is an unknown, instead of a singular matrix.
+  auto ctx = test::lattice_context(10, 10, 0.01);
+  number_density(ctx);
+  auto params = test::water();
+  params.beta = 1e-6;  // nothing is a free surface: no pressure level
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  const auto sys = assemble_pressure_system<2>(ctx, params, 1e-3, b);
+  EXPECT_EQ(sys.isolated_count, 100);
+  EXPECT_EQ(sys.particle_of.size(), 0u);
+}
+
+TEST(PressurePoisson, SolveGivesTheExactDiscreteSolution) {
+  auto ctx = test::lattice_context(14, 14, 0.01);
+  number_density(ctx);
+  auto params = test::water();
+  params.clamp_negative_pressure = false;
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = 1.0 + static_cast<Real>(i % 7);
+  const auto sys = assemble_pressure_system<2>(ctx, params, 1e-3, b);
+  auto solver = linsolve::make_linear_solver(params.solver);
+  const auto report = solve_pressure<2>(ctx, params, sys, *solver, "test");
+  EXPECT_TRUE(report.converged);
+  const auto& p = ctx.particles.get<field::Pressure>();
+  linsolve::Vector pv(static_cast<Eigen::Index>(sys.particle_of.size()));
+  for (std::size_t r = 0; r < sys.particle_of.size(); ++r) pv[static_cast<Eigen::Index>(r)] = p[sys.particle_of[r]];
+  EXPECT_LT((sys.matrix * pv - sys.rhs).norm() / sys.rhs.norm(), 1e-11);
+  for (Index i = 0; i < ctx.particles.local_count(); ++i)
+    if (sys.role[i] == PressureRole::surface) EXPECT_EQ(p[i], 0.0);
+}
+
+TEST(PressureSource, NumberDensitySourceOfACompressedParticle) {
+  auto ctx = test::lattice_context(12, 12, 0.01);
+  auto& x = ctx.particles.get<field::Position>();
+  const Index i = 6 * 12 + 6;
+  x[i + 1].x() -= 0.002;  // the right neighbour comes closer
+  ctx.update_neighbors();
+  number_density(ctx);
+  auto params = test::water();
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  make_pressure_source<2>("number_density")->compute(ctx, params, 1e-3, b);
+  const Real n = ctx.particles.get<field::NumberDensity>()[i];
+  const Real n0 = ctx.number_density.lattice.n0;
+  EXPECT_GT(n, n0);
+  EXPECT_NEAR(b[i], params.source_relaxation * 1000 / 1e-6 * (n - n0) / n0, 1e-9 * std::abs(b[i]));
+  EXPECT_NEAR(b[2 * 12 + 2], 0.0, 1e-6);  // unmoved, far away: exactly n0 up to round-off
+}
+
+TEST(PressureSource, MixedSourceOfALinearVelocityField) {
+  // u = A x with trace(A) = 0.3: <div u> = 0.3 exactly at an interior particle; n = n0.
+  auto ctx = test::lattice_context(12, 12, 0.01);
+  number_density(ctx);
+  const auto& x = ctx.particles.get<field::Position>();
+  auto& u = ctx.particles.get<field::Velocity>();
+  for (Index i = 0; i < ctx.particles.local_count(); ++i) u[i] = Vec<2>(0.1 * x[i].x() + 0.5 * x[i].y(), -0.2 * x[i].x() + 0.2 * x[i].y());
+  auto params = test::water();
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  const Real dt = 1e-3;
+  make_pressure_source<2>("mixed")->compute(ctx, params, dt, b);
+  const Index i = 6 * 12 + 6;
+  EXPECT_NEAR(b[i], -1000 / dt * 0.3, 1e-9 * 300);
+  EXPECT_THROW(make_pressure_source<2>("magic"), InputError);
+}
+
+}  // namespace
+}  // namespace ryushi::fluid
