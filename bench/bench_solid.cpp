@@ -4,10 +4,11 @@
 //
 // Beam: square (cubic) lattice l0 = 1, length : depth (: width) = 4 : 1 (: 1), re = 2.1 l0,
 // three clamp columns at x < 0 with u = 0 prescribed, a downward load on the tip face x = L
-// (a body force on its particles), E = 2e5 Pa, nu = 0.3.
+// (traction rows, or a body force on its particles with surface=springs), E = 2e5 Pa, nu = 0.3.
 //
 //   bench_solid DIM PARTICLES SOLVER ELIMINATE [key=value ...]
-//     keys: tolerance, strong_threshold, aggressive_levels, nodal (0/1), threads
+//     keys: tolerance, strong_threshold, aggressive_levels, nodal (0/1), threads,
+//           surface (traction, the solver's default | springs: the tip load as particle forces)
 //   columns: dim,particles,unknowns,nnz,solver,eliminate,bonds_s,assembly_s,elimination_s,
 //            setup_s,solve_s,iterations,residual,total_s,cpu_s,peak_mib
 //   (total_s: wall time of assembly + elimination + setup + solve; cpu_s: CPU time of the same,
@@ -54,7 +55,7 @@ double peak_mib() {
 }
 
 template <int dim>
-int run(long particles, const linsolve::SolverParams& params, bool eliminate) {
+int run(long particles, const linsolve::SolverParams& params, bool eliminate, structure::SurfaceTreatment surface) {
   // depth (and width) d, length 4 d: particles = 4 d^dim (+ the clamp columns).
   const int d = std::max(3, static_cast<int>(std::lround(std::pow(particles / 4.0, 1.0 / dim))));
   const int nx = 4 * d, clamp = 3;
@@ -85,9 +86,21 @@ int run(long particles, const linsolve::SolverParams& params, bool eliminate) {
   in.fixed_value.assign(n, Vec<dim>::Zero());
   in.re = re;
   in.n0 = kernels::lattice_constants<dim>(re, 1).n0;
+  in.surface = surface;
+  if (surface == structure::SurfaceTreatment::traction) {
+    in.traction_normal.assign(n, Vec<dim>::Zero());
+    in.traction.assign(n, Vec<dim>::Zero());
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (x[i][0] < 0) in.fixed[i] = (1u << dim) - 1;
-    if (x[i][0] > nx - 1.5) in.body_force[i][1] = -1.0;
+    if (x[i][0] > nx - 1.5) {
+      if (surface == structure::SurfaceTreatment::springs) {
+        in.body_force[i][1] = -1.0;
+      } else {
+        in.traction_normal[i] = Vec<dim>::Unit(0);
+        in.traction[i][1] = -1.0;
+      }
+    }
   }
   t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
@@ -114,6 +127,7 @@ int main(int argc, char** argv) {
   params.tolerance = 1e-8;
   params.system_name = "static solid 'bench'";
   const int dim = std::atoi(argv[1]);
+  auto surface = structure::SurfaceTreatment::traction;
   params.amg_strong_threshold = dim == 3 ? 0.5 : 0.25;
   for (int a = 5; a < argc; ++a) {
     const std::string kv = argv[a];
@@ -124,6 +138,8 @@ int main(int argc, char** argv) {
     else if (key == "aggressive_levels") params.amg_aggressive_levels = std::stoi(value);
     else if (key == "nodal") params.amg_nodal = value == "1";
     else if (key == "threads") set_num_threads(std::stoi(value));
+    else if (key == "surface" && (value == "traction" || value == "springs"))
+      surface = value == "traction" ? structure::SurfaceTreatment::traction : structure::SurfaceTreatment::springs;
     else {
       std::fprintf(stderr, "bench_solid: unknown key '%s'\n", key.c_str());
       return 2;
@@ -132,7 +148,7 @@ int main(int argc, char** argv) {
   try {
     const long particles = std::atol(argv[2]);
     const bool eliminate = std::string(argv[4]) == "1";
-    return dim == 3 ? run<3>(particles, params, eliminate) : run<2>(particles, params, eliminate);
+    return dim == 3 ? run<3>(particles, params, eliminate, surface) : run<2>(particles, params, eliminate, surface);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_solid: %s\n", e.what());
     return 1;

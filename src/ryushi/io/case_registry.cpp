@@ -57,7 +57,7 @@ const std::vector<TypeSchema>& probe_types() {
 }
 
 const std::vector<std::string>& solver_names() {
-  static const std::vector<std::string> names = {"none", "static_solid", "mps_fluid"};
+  static const std::vector<std::string> names = {"mps_fluid", "none", "static_solid"};  // sorted, as the scheme registry lists them
   return names;
 }
 

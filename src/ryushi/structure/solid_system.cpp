@@ -165,7 +165,9 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
       return static_cast<Eigen::Index>(in.unknown[static_cast<std::size_t>(j)]) * B::size + c;
     };
     const Real mu = in.mu[ii], lambda = in.lambda[ii];
-    const Real scale = lr.re * lr.re / (2 * mu);   // momentum rows
+    // Momentum rows as -(div sigma) = f (positive diagonal, like the traction rows: what the AMG
+    // backends need), scaled by re^2/(2 mu).
+    const Real scale = -lr.re * lr.re / (2 * mu);
     const Real tscale = lr.re / (2 * mu);          // traction rows
     const std::uint8_t fixed = in.fixed.empty() ? 0 : in.fixed[ii];
     const Real cm = 2 * Real(dim) / in.n0 * scale;

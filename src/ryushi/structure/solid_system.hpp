@@ -48,7 +48,8 @@
 // scale-free, so n0 depends only on re_i / l_i).
 //
 // Prescribed displacement: the momentum row of each prescribed component a of u_i is replaced
-// by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by re^2/(2 mu_i) and traction
+// by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by -re^2/(2 mu_i) (so that
+// every row has a positive diagonal, as algebraic multigrid wants) and traction
 // rows by re/(2 mu_i), so every row of the system is of order one.
 #include <cstdint>
 #include <span>

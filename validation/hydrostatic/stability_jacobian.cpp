@@ -1,0 +1,89 @@
+// Diagnostic (not built by CMake): the Jacobian of one mps_fluid step about the state after
+// `settle` steps of water at rest (10 x 10 particles, 2 wall + 2 dummy layers, l0 = 0.01 m),
+// by finite differences of positions and velocities; prints the 6 largest |eigenvalues| and
+// where their modes live. |lambda| > 1 = a growing mode. Build against a Release build dir B:
+//   c++ -std=c++20 -O2 -fopenmp -DFMT_SHARED -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1 -I tests -I src
+//     -isystem /usr/include/eigen3 -I/usr/include/suitesparse validation/hydrostatic/stability_jacobian.cpp
+//     B/libryushi.a -lfmt -ltomlplusplus -lumfpack -lcholmod -lamd -lHYPRE -lmpi -o /tmp/jac
+//   /tmp/jac number_density 100 0.001      (source, settle steps, dt; ~30 s)
+#include <cstdio>
+#include <Eigen/Eigenvalues>
+#include "ryushi/case/context.hpp"
+#include "unit/fluid/fluid_test_support.hpp"
+#include "ryushi/fluid/collision.hpp"
+#include "ryushi/fluid/explicit_step.hpp"
+#include "ryushi/fluid/free_surface.hpp"
+#include "ryushi/fluid/pressure_gradient.hpp"
+#include "ryushi/fluid/pressure_poisson.hpp"
+#include "ryushi/fluid/pressure_source.hpp"
+#include "ryushi/linsolve/solver_registry.hpp"
+#include "ryushi/operators/number_density.hpp"
+using namespace ryushi; using namespace ryushi::fluid;
+cases::Context<2> tank(int nx, int ny, Real l0, int top) {
+  ParticleStore<2> store;
+  for (int j = -4; j < ny + top; ++j)
+    for (int i = -4; i < nx + 4; ++i) {
+      int depth = std::max({-j - 1, -i - 1, i - nx, -1});  // layers into the wall, -1 = inside
+      if (depth < 0 && j >= ny) continue;
+      const Kind k = depth < 0 ? Kind::fluid : (depth < 2 ? Kind::wall : Kind::dummy);
+      store.add_particle(Vec<2>((i + 0.5) * l0, (j + 0.5) * l0), k, 0);
+    }
+  store.add<field::Velocity>(); store.add<field::Pressure>(); store.add<field::NumberDensity>();
+  auto radius = [&](Real r) { return cases::Radius{r * l0, kernels::lattice_constants<2>(r, l0)}; };
+  neighbors::DomainBox<2> box; box.min = Vec<2>(-10 * l0, -10 * l0); box.max = Vec<2>((nx + 10) * l0, (ny + top + 10) * l0);
+  cases::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0, radius(2.1), radius(2.1), radius(4.0), 0, 0};
+  ctx.update_neighbors();
+  return ctx;
+}
+struct Stepper {
+  MpsFluidParams<2> params; std::unique_ptr<PressureSource<2>> source; std::unique_ptr<linsolve::LinearSolver> solver;
+  void step(cases::Context<2>& ctx, Real dt) {
+    ctx.update_neighbors(); predict<2>(ctx, params, dt); collide<2>(ctx, params, dt); ctx.update_neighbors();
+    auto& n = ctx.particles.get<field::NumberDensity>();
+    operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
+    std::vector<Real> b(ctx.particles.local_count(), 0.0); source->compute(ctx, params, dt, b);
+    auto sys = assemble_pressure_system<2>(ctx, params, dt, b); solve_pressure<2>(ctx, params, sys, *solver, "s"); correct<2>(ctx, params, dt);
+  }
+};
+int main(int argc, char** argv) {
+  const char* src = argc > 1 ? argv[1] : "number_density";
+  int settle = argc > 2 ? atoi(argv[2]) : 100;
+  double dt = argc > 3 ? atof(argv[3]) : 1e-3;
+  const Real l0 = 0.01; const int nx = 10, ny = 10;
+  auto ctx = tank(nx, ny, l0, 4);
+  Stepper st{test::water(), make_pressure_source<2>(src), nullptr};
+  st.params.gravity = Vec<2>(0, -9.81); st.params.solver.tolerance = 1e-13; st.params.pressure_source = src;
+  st.params.clamp_negative_pressure = getenv("NOCLAMP") == nullptr;
+  st.solver = linsolve::make_linear_solver(st.params.solver);
+  for (int s = 0; s < settle; ++s) st.step(ctx, dt);
+  const auto& kind = ctx.particles.get<field::ParticleKind>();
+  std::vector<Index> fl; for (Index i = 0; i < ctx.particles.local_count(); ++i) if (kind[i] == Kind::fluid) fl.push_back(i);
+  const int m = 4 * fl.size();
+  auto pack = [&](const cases::Context<2>& c) { Eigen::VectorXd v(m); const auto& x = c.particles.get<field::Position>(); const auto& u = c.particles.get<field::Velocity>();
+    for (size_t a = 0; a < fl.size(); ++a) { v[4*a] = x[fl[a]].x()/l0; v[4*a+1] = x[fl[a]].y()/l0; v[4*a+2] = u[fl[a]].x()*dt/l0; v[4*a+3] = u[fl[a]].y()*dt/l0; } return v; };
+  auto& X = ctx.particles.get<field::Position>(); auto& U = ctx.particles.get<field::Velocity>(); auto& P = ctx.particles.get<field::Pressure>();
+  const auto X0 = X; const auto U0 = U; const auto P0 = P;
+  auto restore = [&] { X = X0; U = U0; P = P0; };
+  st.step(ctx, dt); const Eigen::VectorXd f0 = pack(ctx); restore();
+  Eigen::MatrixXd J(m, m); const double eps = 1e-7;
+  for (int c = 0; c < m; ++c) {
+    auto& p = ctx; auto& x = X; auto& u = U;
+    const size_t a = c / 4; const int comp = c % 4;
+    if (comp < 2) x[fl[a]][comp] += eps * l0; else u[fl[a]][comp - 2] += eps * l0 / dt;
+    st.step(p, dt); J.col(c) = (pack(p) - f0) / eps; restore();
+  }
+  Eigen::EigenSolver<Eigen::MatrixXd> es(J);
+  auto ev = es.eigenvalues();
+  std::vector<int> order(m); for (int i = 0; i < m; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(ev[a]) > std::abs(ev[b]); });
+  const auto& x = ctx.particles.get<field::Position>();
+  for (int q = 0; q < 6; ++q) {
+    int e = order[q]; Eigen::VectorXcd v = es.eigenvectors().col(e);
+    // localisation: particle with the largest amplitude and share of the top 5
+    std::vector<std::pair<double,int>> amp; for (size_t a = 0; a < fl.size(); ++a) amp.push_back({v.segment(4*a,4).norm(), (int)a});
+    std::sort(amp.rbegin(), amp.rend());
+    std::printf("|lambda| %.5f (%.5f%+.5fi) top particles:", std::abs(ev[e]), ev[e].real(), ev[e].imag());
+    for (int t = 0; t < 4; ++t) std::printf(" (%.3f,%.3f):%.2f", x[fl[amp[t].second]].x(), x[fl[amp[t].second]].y(), amp[t].first);
+    std::printf("\n");
+  }
+}
