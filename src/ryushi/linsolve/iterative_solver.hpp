@@ -72,14 +72,7 @@ class IterativeSolver final : public LinearSolver {
 
   SolveReport solve(const Vector& b, Vector& x) override {
     const auto t0 = std::chrono::steady_clock::now();
-    check_rhs(b, a_ ? static_cast<Index>(a_->rows()) : 0, a_ != nullptr, params_.system_name, name_);
-    SolveReport report;
-    report.solver = name_;
-    report.tolerance = params_.tolerance;
-    report.setup_seconds = setup_seconds_;
-    const bool warm = params_.warm_start && x.size() == b.size() && x.allFinite();
-    if (!warm) x = Vector::Zero(b.size());
-    report.residual = relative_residual(*a_, b, x);
+    SolveReport report = start_iterative_solve(a_, b, x, params_, name_, setup_seconds_);
     int remaining = params_.max_iterations;
     int restarts = 0;
     while (report.residual > params_.tolerance && remaining > 0) {

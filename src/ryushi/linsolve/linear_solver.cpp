@@ -57,6 +57,19 @@ void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& s
                                   solver, b.size(), n));
 }
 
+SolveReport start_iterative_solve(const SparseMatrix* A, const Vector& b, Vector& x, const SolverParams& params,
+                                  const std::string& solver, double setup_seconds) {
+  check_rhs(b, A ? static_cast<Index>(A->rows()) : 0, A != nullptr, params.system_name, solver);
+  SolveReport report;
+  report.solver = solver;
+  report.tolerance = params.tolerance;
+  report.setup_seconds = setup_seconds;
+  const bool warm = params.warm_start && x.size() == b.size() && x.allFinite();
+  if (!warm) x = Vector::Zero(b.size());
+  report.residual = relative_residual(*A, b, x);
+  return report;
+}
+
 void check_params(const SolverParams& p) {
   const auto bad = [&](const char* key, const std::string& why) {
     throw InputError(fmt::format("{}: linear solver '{}': key '{}': {}", p.system_name, p.type, key, why));

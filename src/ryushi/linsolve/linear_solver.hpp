@@ -92,6 +92,12 @@ void check_operator(const SparseMatrix& A, const std::string& system, const std:
 void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& system,
                const std::string& solver);
 
+/// For iterative backends, the start of solve(): checks b against A (nullptr: no operator yet),
+/// sets x to the warm start (params.warm_start and a finite x of the right size) or zero, and
+/// returns the report with solver, tolerance, setup time and the initial residual filled in.
+SolveReport start_iterative_solve(const SparseMatrix* A, const Vector& b, Vector& x, const SolverParams& params,
+                                  const std::string& solver, double setup_seconds);
+
 /// x in short scientific notation for messages: 3.2e-4, 1e-10, 2.5e+3.
 std::string format_sci(Real x);
 

@@ -66,7 +66,9 @@ TEST(PressurePoisson, WallRowsTakePartDummiesDoNot) {
   const auto& kind = ctx.particles.get<field::ParticleKind>();
   Index walls = 0;
   for (Index i = 0; i < ctx.particles.local_count(); ++i) {
-    if (kind[i] == Kind::dummy) EXPECT_EQ(sys.role[i], PressureRole::none);
+    if (kind[i] == Kind::dummy) {
+      EXPECT_EQ(sys.role[i], PressureRole::none);
+    }
     if (kind[i] == Kind::wall && sys.role[i] == PressureRole::unknown) ++walls;
   }
   EXPECT_GT(walls, 0);
@@ -101,7 +103,9 @@ TEST(PressurePoisson, SolveGivesTheExactDiscreteSolution) {
   for (std::size_t r = 0; r < sys.particle_of.size(); ++r) pv[static_cast<Eigen::Index>(r)] = p[sys.particle_of[r]];
   EXPECT_LT((sys.matrix * pv - sys.rhs).norm() / sys.rhs.norm(), 1e-11);
   for (Index i = 0; i < ctx.particles.local_count(); ++i)
-    if (sys.role[i] == PressureRole::surface) EXPECT_EQ(p[i], 0.0);
+    if (sys.role[i] == PressureRole::surface) {
+      EXPECT_EQ(p[i], 0.0);
+    }
 }
 
 TEST(PressureSource, NumberDensitySourceOfACompressedParticle) {
