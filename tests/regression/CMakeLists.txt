@@ -4,6 +4,7 @@
 # start of the collapse), one thread (on a loaded 2-core machine OpenMP's spinning barriers
 # make 2 threads 10x slower; also under ASan).
 set(regression_args_dam_break_2d --set simulation.end_time=0.03 --threads 1)
+set(regression_args_sloshing_2d --set simulation.end_time=0.02 --threads 1)
 file(GLOB case_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/cases/*)
 foreach(dir ${case_dirs})
   if(EXISTS ${dir}/case.toml)

@@ -7,6 +7,9 @@
 //     B/libryushi.a -lfmt -ltomlplusplus -lumfpack -lcholmod -lamd -lHYPRE -lmpi -o /tmp/jac
 //   /tmp/jac number_density 100 0.001      (source, settle steps, dt; ~1 s)
 // Knobs (environment): GRADIENT=minimum|corrected|minimum_corrected|surface_corrected,
+// LATTICE=square|hexagonal (the packing of fluid and walls, and of n0, lambda0),
+// ROWS=n (water depth in rows), SETTLE=k (settled start: k steps with the fluid velocities zeroed after each, before the
+// settle steps), SETTLE_N0=1 (then n0, lambda0 of each radius from that packing),
 // SHIFTING=a, GAMMA, SRELAX, VISC, COLL, BETA, G (gravity), REGRAD, RELAP (radii / l0), NOCLAMP=1; DUMP=1 prints the leading mode per particle; RUN=k prints the max speed every k
 // steps of the settle run instead of the Jacobian.
 #include <cstdio>
@@ -20,20 +23,33 @@
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/pressure_source.hpp"
 #include "ryushi/fluid/shifting.hpp"
+#include "ryushi/geometry/lattice.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
 #include "ryushi/operators/number_density.hpp"
 using namespace ryushi; using namespace ryushi::fluid;
-cases::Context<2> tank(int nx, int ny, Real l0, int top) {
+// The tank as the case file lays it out (geometry::for_each_lattice_point, layers by the
+// max-norm distance to the cavity [0, W] x [0, Ytop]: wall <= 2 l0, dummy <= 4 l0), fluid in
+// [0, nx l0] x [0, H], H = ny l0 (square) or ny_hex rows a sqrt(3)/2 (hexagonal, LATTICE=hexagonal;
+// ny_hex = round(ny l0 / row spacing) = 11 for ny = 10). n0, lambda0 of the same packing.
+cases::Context<2> tank(int nx, int ny, Real l0, int top, kernels::Packing packing) {
   ParticleStore<2> store;
-  for (int j = -4; j < ny + top; ++j)
-    for (int i = -4; i < nx + 4; ++i) {
-      int depth = std::max({-j - 1, -i - 1, i - nx, -1});  // layers into the wall, -1 = inside
-      if (depth < 0 && j >= ny) continue;
-      const Kind k = depth < 0 ? Kind::fluid : (depth < 2 ? Kind::wall : Kind::dummy);
-      store.add_particle(Vec<2>((i + 0.5) * l0, (j + 0.5) * l0), k, 0);
+  const auto lattice = kernels::packing_lattice<2>(packing, l0);
+  const Real W = nx * l0, row = lattice.step[1];
+  Real H = packing == kernels::Packing::square ? ny * l0 : std::round(ny * l0 / row) * row;
+  if (const char* r = getenv("ROWS")) H = atoi(r) * row;  // water depth in rows
+  const Real Ytop = (ny + top) * l0, tol = 1e-9 * l0;
+  geometry::for_each_lattice_point<2>(Vec<2>(-5 * l0, -5 * l0), Vec<2>(W + 5 * l0, Ytop), lattice, Vec<2>(0.5, 0.5), [&](const Vec<2>& x) {
+    if (x.y() > Ytop + tol) return;
+    if (x.x() >= -tol && x.x() <= W + tol && x.y() >= -tol) {
+      if (x.y() <= H + tol) store.add_particle(x, Kind::fluid, 0);
+      return;
     }
+    const Real d = std::max({-x.x(), x.x() - W, -x.y()});
+    if (d <= 2 * l0 + tol) store.add_particle(x, Kind::wall, 0);
+    else if (d <= 4 * l0 + tol) store.add_particle(x, Kind::dummy, 0);
+  });
   store.add<field::Velocity>(); store.add<field::Pressure>(); store.add<field::NumberDensity>();
-  auto radius = [&](Real r) { return cases::Radius{r * l0, kernels::lattice_constants<2>(r, l0)}; };
+  auto radius = [&](Real r) { return cases::Radius{r * l0, kernels::lattice_constants<2>(r, l0, packing)}; };
   neighbors::DomainBox<2> box; box.min = Vec<2>(-10 * l0, -10 * l0); box.max = Vec<2>((nx + 10) * l0, (ny + top + 10) * l0);
   cases::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0, radius(2.1), radius(getenv("REGRAD") ? atof(getenv("REGRAD")) : 2.1), radius(getenv("RELAP") ? atof(getenv("RELAP")) : 4.0), 0, 0};
   ctx.update_neighbors();
@@ -56,7 +72,8 @@ int main(int argc, char** argv) {
   int settle = argc > 2 ? atoi(argv[2]) : 100;
   double dt = argc > 3 ? atof(argv[3]) : 1e-3;
   const Real l0 = 0.01; const int nx = 10, ny = 10;
-  auto ctx = tank(nx, ny, l0, 4);
+  const bool hex = getenv("LATTICE") && std::string(getenv("LATTICE")) == "hexagonal";
+  auto ctx = tank(nx, ny, l0, 4, hex ? kernels::Packing::hexagonal : kernels::Packing::square);
   Stepper st{test::water(), make_pressure_source<2>(src), nullptr};
   st.params.gravity = Vec<2>(0, getenv("G") ? -atof(getenv("G")) : -9.81); st.params.solver.tolerance = 1e-13; st.params.pressure_source = src;
   st.params.clamp_negative_pressure = getenv("NOCLAMP") == nullptr;
@@ -69,6 +86,31 @@ int main(int argc, char** argv) {
   if (const char* s = getenv("BETA")) st.params.beta = atof(s);
   st.solver = linsolve::make_linear_solver(st.params.solver);
   const auto& kind0 = ctx.particles.get<field::ParticleKind>();
+  if (const char* k = getenv("SETTLE")) {  // settled start: k steps with the velocities zeroed after each
+    for (int s = 0; s < atoi(k); ++s) {
+      st.step(ctx, dt);
+      auto& u = ctx.particles.get<field::Velocity>();
+      for (Index i = 0; i < ctx.particles.local_count(); ++i) if (kind0[i] == Kind::fluid) u[i].setZero();
+    }
+    if (getenv("SETTLE_N0")) {  // n0 (each radius) = mean n_i of the fluid particles deeper than re below the top
+      const auto& x = ctx.particles.get<field::Position>();
+      Real top = -1e9; for (Index i = 0; i < ctx.particles.local_count(); ++i) if (kind0[i] == Kind::fluid) top = std::max(top, x[i].y());
+      for (cases::Radius* r : {&ctx.number_density, &ctx.gradient, &ctx.laplacian}) {
+        Real sum = 0, sum_r2 = 0; int c = 0;
+        for (Index i = 0; i < ctx.particles.local_count(); ++i) {
+          if (kind0[i] != Kind::fluid || x[i].y() > top - r->re) continue;
+          for (Index j = 0; j < ctx.particles.local_count(); ++j) {
+            const Real d = (x[i] - x[j]).norm();
+            if (j == i || d >= r->re) continue;
+            sum += r->re / d - 1; sum_r2 += d * d * (r->re / d - 1);
+          }
+          ++c;
+        }
+        std::printf("settled n0 at re %.3f: %.6f (lattice %.6f, %d particles), lambda0 %.4e (lattice %.4e)\n", r->re / l0, sum / c, r->lattice.n0, c, sum_r2 / sum, r->lattice.lambda0);
+        r->lattice.n0 = sum / c; r->lattice.lambda0 = sum_r2 / sum;
+      }
+    }
+  }
   for (int s = 0; s < settle; ++s) {
     st.step(ctx, dt);
     if (getenv("RUN") && (s + 1) % atoi(getenv("RUN")) == 0) {  // history only: max speed, mean |u_x|, mean |u_y|

@@ -1,10 +1,11 @@
 #pragma once
 // Probe "field": a statistic (mean, min, max, sum, count) of one particle field over a region,
-// sampled at every output time into probes/NAME.csv (columns: time, value). Vector fields are
-// reduced to their magnitude. The region is evaluated at each sample, so moving particles are
-// followed.
+// sampled into probes/NAME.csv (columns: time, value) at the probe cadence (probe.hpp). Vector
+// fields are reduced to their magnitude. The region is evaluated at each sample, so moving
+// particles are followed.
 #include <string>
 
+#include "ryushi/case/probe.hpp"
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/geometry/region.hpp"
 #include "ryushi/io/case_spec.hpp"
@@ -14,10 +15,12 @@ namespace ryushi::cases {
 enum class Statistic { mean, min, max, sum, count };
 
 template <int dim>
-class FieldProbe {
+class FieldProbe final : public Probe<dim> {
  public:
   FieldProbe(const io::ProbeSpec& spec, const std::map<std::string, int>& body_ids, Real tolerance);
-  const std::string& name() const { return name_; }
+  const std::string& name() const override { return name_; }
+  std::vector<std::string> columns() const override { return {"value"}; }
+  std::vector<double> sample(const Context<dim>& ctx) override { return {sample(ctx.particles)}; }
   /// The statistic now; NaN for mean/min/max over an empty selection. Throws InputError naming
   /// the probe if the field does not exist in the store.
   double sample(const ParticleStore<dim>& particles) const;

@@ -7,6 +7,7 @@
 #include "ryushi/case/progress.hpp"
 #include "ryushi/core/check_finite.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/geometry/region.hpp"
 #include "ryushi/io/csv_series.hpp"
 #include "ryushi/io/pvd_collection.hpp"
 #include "ryushi/io/vtu_writer.hpp"
@@ -15,21 +16,38 @@ namespace ryushi::cases {
 namespace {
 
 template <int dim>
-Radius make_radius(Real re_over_l0, Real l0) {
-  return Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
+Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
+  return Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0, packing)};
+}
+
+/// The packing n0 and lambda0 are taken from: that of the fluid and solid bodies (walls follow
+/// whatever they enclose); square when there are none. They must agree.
+kernels::Packing reference_packing(const io::CaseSpec& spec) {
+  const io::BodySpec* first = nullptr;
+  for (const auto& b : spec.bodies) {
+    if (b.kind != Kind::fluid && b.kind != Kind::solid) continue;
+    if (!first) first = &b;
+    else if (b.lattice != first->lattice)
+      throw InputError(fmt::format(
+          "{}: body '{}': lattice '{}' differs from the lattice '{}' of body '{}': the reference number "
+          "density n0 comes from one packing, so all fluid and solid bodies must use the same",
+          b.source.where(), b.name, kernels::to_string(b.lattice), kernels::to_string(first->lattice), first->name));
+  }
+  return first ? first->lattice : kernels::Packing::square;
 }
 
 template <int dim>
 Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
   const Real l0 = spec.simulation.particle_spacing;
   const auto& m = spec.mps;
+  const kernels::Packing packing = reference_packing(spec);
   return Context<dim>{std::move(particles),
                       neighbors::NeighborSearch<dim>(domain_box<dim>(spec), neighbor_radius(spec)),
                       {},
                       l0,
-                      make_radius<dim>(m.re_number_density, l0),
-                      make_radius<dim>(m.re_gradient, l0),
-                      make_radius<dim>(m.re_laplacian, l0),
+                      make_radius<dim>(m.re_number_density, l0, packing),
+                      make_radius<dim>(m.re_gradient, l0, packing),
+                      make_radius<dim>(m.re_laplacian, l0, packing),
                       0,
                       0};
 }
@@ -44,7 +62,8 @@ ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec) : spec_(spec), ctx_([&] 
 }()) {
   scheme_ = make_scheme<dim>(spec_);
   const auto ids = geometry::body_ids(spec_);
-  for (const auto& p : spec_.probes) probes_.emplace_back(p, ids, 1e-9 * ctx_.l0);
+  const ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity};
+  for (const auto& p : spec_.probes) probes_.push_back(make_probe<dim>(p, setup));
 }
 
 template <int dim>
@@ -79,7 +98,22 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   result.pvd = out / (name + ".pvd");
   io::PvdCollection pvd(result.pvd);
   std::vector<io::CsvSeries> probe_files;
-  for (const auto& p : probes_) probe_files.emplace_back(out / "probes" / (p.name() + ".csv"), std::vector<std::string>{"time", "value"});
+  for (const auto& p : probes_) {
+    std::vector<std::string> columns = {"time"};
+    for (auto& c : p->columns()) columns.push_back(std::move(c));
+    probe_files.emplace_back(out / "probes" / (p->name() + ".csv"), std::move(columns));
+  }
+  // Probes sample with the snapshots unless output.probe_interval is given (0: every step).
+  const bool probes_with_snapshots = !spec_.output.probe_interval.has_value();
+  const Real probe_interval = spec_.output.probe_interval.value_or(0);
+  auto sample_probes = [&] {
+    for (std::size_t p = 0; p < probes_.size(); ++p) {
+      std::vector<double> row = {ctx_.time};
+      const auto values = probes_[p]->sample(ctx_);
+      row.insert(row.end(), values.begin(), values.end());
+      probe_files[p].append(row);
+    }
+  };
 
   int snapshot = 0;
   auto write_output = [&] {
@@ -88,17 +122,19 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     io::write_vtu<dim>(out / rel, ctx_.particles, ctx_.time, spec_.output.fields);
     pvd.add(ctx_.time, rel);
     result.last_snapshot = out / rel;
-    for (std::size_t p = 0; p < probes_.size(); ++p)
-      probe_files[p].append({ctx_.time, probes_[p].sample(ctx_.particles)});
+    if (probes_with_snapshots) sample_probes();
   };
 
   ProgressLine progress(log, sim.end_time, options.progress && scheme_->transient(), options.terminal);
   scheme_->initialize(ctx_);
   write_output();
+  if (!probes_with_snapshots) sample_probes();
   if (scheme_->transient()) {
     Real next_output = spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
     const Real eps = 1e-12 * std::max<Real>(1, sim.end_time);
     bool written = true;
+    Real next_probe = probe_interval;
+    bool probed = true;
     while (ctx_.time < sim.end_time - eps) {
       const Real dt = scheme_->step(ctx_);
       if (!(dt > 0)) throw SolverError(fmt::format("solver '{}' returned a non-positive time step {} at step {}",
@@ -111,9 +147,16 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
         written = true;
         while (next_output <= ctx_.time + eps) next_output += spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
       }
+      probed = false;
+      if (!probes_with_snapshots && ctx_.time >= next_probe - eps) {
+        sample_probes();
+        probed = true;
+        while (probe_interval > 0 && next_probe <= ctx_.time + eps) next_probe += probe_interval;
+      }
       progress.update(ctx_.step, ctx_.time);
     }
     if (!written) write_output();
+    if (!probes_with_snapshots && !probed) sample_probes();
     progress.finish(ctx_.step, ctx_.time);
   }
 

@@ -2,10 +2,14 @@
 // ParticleRun<dim>: a Simulation over one particle store: the time loop, the output cadence
 // (VTU snapshots + PVD series, probe CSVs, the run summary) and the progress line. The physics
 // is the TimeScheme named by the case.
+//
+// Cadence: snapshots at t = 0, at the first step at or after each multiple of output.interval
+// and at the last step; probes likewise with output.probe_interval (0: every step; unset: with
+// the snapshots).
 #include <memory>
 #include <vector>
 
-#include "ryushi/case/field_probe.hpp"
+#include "ryushi/case/probe.hpp"
 #include "ryushi/case/particle_setup.hpp"
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/case/time_scheme.hpp"
@@ -28,7 +32,7 @@ class ParticleRun final : public Simulation {
   std::vector<geometry::GenerationReport> body_reports_;
   Context<dim> ctx_;
   std::unique_ptr<TimeScheme<dim>> scheme_;
-  std::vector<FieldProbe<dim>> probes_;
+  std::vector<std::unique_ptr<Probe<dim>>> probes_;
 };
 
 }  // namespace ryushi::cases

@@ -72,29 +72,33 @@ void check_fluid_finite(const cases::Context<dim>& ctx, long step, Real time) {
 }  // namespace
 
 template <int dim>
-MpsFluidScheme<dim>::MpsFluidScheme(const io::CaseSpec& spec) : MpsFluidScheme(fluid_params<dim>(spec)) {}
+MpsFluidScheme<dim>::MpsFluidScheme(const io::CaseSpec& spec)
+    : MpsFluidScheme(fluid_params<dim>(spec), wall_motions<dim>(spec)) {}
 
 template <int dim>
-MpsFluidScheme<dim>::MpsFluidScheme(MpsFluidParams<dim> params)
+MpsFluidScheme<dim>::MpsFluidScheme(MpsFluidParams<dim> params, std::vector<WallMotion<dim>> motions)
     : params_(std::move(params)),
       source_(make_pressure_source<dim>(params_.pressure_source)),
-      solver_(linsolve::make_linear_solver(params_.solver)) {}
+      solver_(linsolve::make_linear_solver(params_.solver)),
+      motions_(std::move(motions)) {}
 
 template <int dim>
 void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   ctx.particles.template add<field::Velocity>();
   ctx.particles.template add<field::Pressure>();
   ctx.particles.template add<field::NumberDensity>();
+  attach_wall_motions<dim>(ctx.particles, motions_, ctx.time);
   ctx.update_neighbors();
   update_number_density<dim>(ctx, params_.beta);
 }
 
 template <int dim>
 Real MpsFluidScheme<dim>::step(cases::Context<dim>& ctx) {
-  const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time);
+  const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time, max_wall_speed<dim>(motions_));
   const std::string when = fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
 
   auto t0 = Clock::now();
+  move_walls<dim>(ctx.particles, motions_, ctx.time + dt);
   if (params_.reorder_interval > 0 && ctx.step % params_.reorder_interval == 0) restore_spatial_order<dim>(ctx);
   ctx.update_neighbors();
   seconds_neighbors_ += seconds_since(t0);

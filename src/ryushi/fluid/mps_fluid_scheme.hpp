@@ -13,7 +13,9 @@
 //   6. minimum-form pressure gradient, velocity and position correction (pressure_gradient.hpp);
 //      then particle shifting where MpsFluidParams::shifting > 0 (shifting.hpp; off, no case key);
 //   7. check: a NaN/infinity is a NumericalError naming the step, the particle and its id.
-// Only fluid particles move (walls are fixed in this slice).
+// Moving walls ([boundary.*] type "motion", wall_motion.hpp): before step 2 the wall and dummy
+// particles of each motion are put at x0 + d(t + dt) e with velocity d'(t + dt) e, and the
+// largest wall speed enters the Courant limit of step 1. Other walls stay fixed.
 // statistics(): pressure_iterations_mean/max, pressure_residual_max, pressure_unknowns_max,
 // collisions, time_step_min/max, and the seconds (summed over steps) of each part: neighbour
 // search, explicit part (prediction + collisions), number density + free surface, assembly
@@ -25,6 +27,7 @@
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/pressure_source.hpp"
+#include "ryushi/fluid/wall_motion.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
 
 namespace ryushi::fluid {
@@ -32,10 +35,12 @@ namespace ryushi::fluid {
 template <int dim>
 class MpsFluidScheme final : public cases::TimeScheme<dim> {
  public:
-  /// InputError for a case the fluid cannot run (no fluid body, not a fluid material, ...).
+  /// InputError for a case the fluid cannot run (no fluid body, not a fluid material, a bad
+  /// wall motion, ...).
   explicit MpsFluidScheme(const io::CaseSpec& spec);
-  /// From settings gathered and adjusted by the caller (benchmarks, tests).
-  explicit MpsFluidScheme(MpsFluidParams<dim> params);
+  /// From settings gathered and adjusted by the caller (benchmarks, tests), with the wall
+  /// motions (wall_motions(spec)) if any.
+  explicit MpsFluidScheme(MpsFluidParams<dim> params, std::vector<WallMotion<dim>> motions = {});
   void initialize(cases::Context<dim>& ctx) override;
   bool transient() const override { return true; }
   Real step(cases::Context<dim>& ctx) override;
@@ -51,6 +56,7 @@ class MpsFluidScheme final : public cases::TimeScheme<dim> {
   linsolve::SolveReport last_solve_;
   PressureSystem system_;          ///< kept between steps (the solver references its matrix)
   std::vector<Real> source_b_;     ///< per local particle: the pressure source
+  std::vector<WallMotion<dim>> motions_;  ///< moving walls
   // Running statistics.
   long steps_ = 0;
   double iterations_sum_ = 0;

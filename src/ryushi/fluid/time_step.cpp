@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -21,11 +22,12 @@ Real max_fluid_speed(const ParticleStore<dim>& particles) {
 }
 
 template <int dim>
-Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time) {
+Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time,
+               Real wall_speed) {
   Real dt = params.fixed_time_step;
   if (!(dt > 0)) {
     dt = std::numeric_limits<Real>::infinity();
-    const Real speed = std::max(max_fluid_speed(particles), std::sqrt(params.gravity.norm() * l0));
+    const Real speed = std::max({max_fluid_speed(particles), wall_speed, std::sqrt(params.gravity.norm() * l0)});
     if (speed > 0) dt = params.courant * l0 / speed;
     if (params.viscosity > 0) dt = std::min(dt, params.diffusion_number * l0 * l0 / params.viscosity);
     if (!std::isfinite(dt))
@@ -40,7 +42,7 @@ Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& p
 
 template Real max_fluid_speed<2>(const ParticleStore<2>&);
 template Real max_fluid_speed<3>(const ParticleStore<3>&);
-template Real time_step<2>(const ParticleStore<2>&, const MpsFluidParams<2>&, Real, Real);
-template Real time_step<3>(const ParticleStore<3>&, const MpsFluidParams<3>&, Real, Real);
+template Real time_step<2>(const ParticleStore<2>&, const MpsFluidParams<2>&, Real, Real, Real);
+template Real time_step<3>(const ParticleStore<3>&, const MpsFluidParams<3>&, Real, Real, Real);
 
 }  // namespace ryushi::fluid

@@ -19,12 +19,13 @@ constexpr Real relative_tolerance = 1e-9;
 template <int dim>
 void fill_inside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, const Vec<dim>& offset,
                  ParticleBatch<dim>& out) {
+  const auto lattice = kernels::packing_lattice<dim>(body.lattice, l0);
   const Real tol = relative_tolerance * l0;
   const BoundingBox<dim> box = shape.bounding_box();
   const bool layered = body.kind == Kind::wall && body.wall_layers + body.dummy_layers > 0;
   const Real wall_depth = body.wall_layers * l0 - tol;
   const Real dummy_depth = (body.wall_layers + body.dummy_layers) * l0 - tol;
-  for_each_lattice_point<dim>(box.min, box.max, l0, offset, [&](const Vec<dim>& x) {
+  for_each_lattice_point<dim>(box.min, box.max, lattice, offset, [&](const Vec<dim>& x) {
     if (shape.signed_distance(x) > tol) return;
     if (!layered) {
       out.push_back(x, body.kind, l0);
@@ -44,6 +45,7 @@ void shell_outside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, c
   const Real tol = relative_tolerance * l0;
   const Real wall_d = body.wall_layers * l0 + tol;
   const Real dummy_d = (body.wall_layers + body.dummy_layers) * l0 + tol;
+  const auto lattice = kernels::packing_lattice<dim>(body.lattice, l0);
   // Open faces of a box cavity: per axis, whether the min / max side is open.
   std::array<bool, dim> open_min{}, open_max{};
   const auto* cavity = dynamic_cast<const Box<dim>*>(&shape);
@@ -65,7 +67,7 @@ void shell_outside(const Shape<dim>& shape, const io::BodySpec& body, Real l0, c
   BoundingBox<dim> box = shape.bounding_box();
   box.min.array() -= dummy_d;
   box.max.array() += dummy_d;
-  for_each_lattice_point<dim>(box.min, box.max, l0, offset, [&](const Vec<dim>& x) {
+  for_each_lattice_point<dim>(box.min, box.max, lattice, offset, [&](const Vec<dim>& x) {
     const Real d = shape.layer_distance(x);
     if (d <= tol || d > dummy_d) return;
     if (cavity) {

@@ -1,5 +1,9 @@
 #pragma once
-// Particles of one body from its spec (geometry/lattice.hpp gives the lattice x_k = l0 (k + offset)).
+// Particles of one body from its spec (geometry/lattice.hpp gives the lattice x_k = l0 (k + offset),
+// or the hexagonal packing's (body.lattice): triangular 2D, face-centred cubic 3D, l0^dim per
+// particle, field::Spacing l0 either way). Layers are counted by distance in units of l0 for both
+// packings (hexagonal 2D: the 2 + 2 default layers are 2 + 2 rows of a sqrt(3)/2 = 0.93 l0 below a
+// floor; 3D fcc layers are 0.79 l0 apart: 2 l0 holds 3 layers of them).
 //
 // Placement inside: every lattice point with signed_distance <= 1e-9 l0 gets the body's kind.
 //   A wall body is layered from its boundary inwards, by depth = -layer_distance:

@@ -115,6 +115,13 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
   for (Real o : b.lattice_offset)
     t.check(o >= 0 && o < 1, "lattice_offset",
             fmt::format("components are fractions of spacing in [0, 1) (got {})", o));
+  if (t.has("lattice")) {
+    t.check(b.shape.has_value() && !std::holds_alternative<LineShape>(*b.shape), "lattice",
+            "only for bodies with a shape other than a line (a csv_file or a line sets its own positions)");
+    b.lattice = t.optional_choice("lattice", {"square", "hexagonal"}, "square") == "hexagonal"
+                    ? kernels::Packing::hexagonal
+                    : kernels::Packing::square;
+  }
 
   const std::string placement = t.optional_choice("placement", {"inside", "outside"}, "inside");
   b.placement = placement == "outside" ? Placement::outside : Placement::inside;

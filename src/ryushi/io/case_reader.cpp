@@ -68,6 +68,10 @@ OutputSpec read_output(TableReader& t) {
   OutputSpec o;
   o.interval = t.optional_quantity("interval", dims::time, 0);
   t.check(o.interval >= 0, "interval", fmt::format("must be >= 0 (got {})", o.interval));
+  if (t.has("probe_interval")) {
+    o.probe_interval = t.required_quantity("probe_interval", dims::time);
+    t.check(*o.probe_interval >= 0, "probe_interval", fmt::format("must be >= 0 (got {})", *o.probe_interval));
+  }
   o.fields = t.optional<std::vector<std::string>>("fields", {});
   o.picture = t.optional<bool>("picture", o.picture);
   o.picture_field = t.optional<std::string>("picture_field", o.picture_field);
@@ -170,6 +174,11 @@ Spec read_typed_entry(const std::string& name, TableReader& t, const CaseSpec& s
 
 BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec) {
   BoundarySpec b = read_typed_entry<BoundarySpec>(name, t, spec, boundary_types());
+  // A `file` (the table of a "motion") is relative to the case file's folder, like csv_file.
+  if (auto f = b.options.find("file"); f != b.options.end() && !f->second.empty()) {
+    const std::filesystem::path p(f->second), base = std::filesystem::path(spec.file).parent_path();
+    if (p.is_relative() && !base.empty()) f->second = (base / p).lexically_normal().string();
+  }
   t.finish();
   return b;
 }

@@ -6,6 +6,8 @@ namespace {
 using V = KeySchema::Value;
 /// N/m: a 2D load per unit thickness.
 constexpr Dimension force_per_length{{1, 0, -2, 0}};
+/// 1/s: frequencies (Hz) and angular frequencies (rad/s).
+constexpr Dimension per_time{{0, 0, -1, 0}};
 
 /// `keys` followed by the keys of an exact-solution function (`function` and its parameters),
 /// shared by prescribed displacements and tractions.
@@ -41,6 +43,16 @@ const std::vector<TypeSchema>& boundary_types() {
                            {"axis", V::vector, dims::none, false, {}, ""},
                            {"pressure", V::number, dims::pressure, false, {}, ""},
                            {"value", V::vector, dims::pressure, false, {}, ""}})},
+      // MPS fluid: the wall and dummy particles of the region move rigidly by d(t) along
+      // `direction` (fluid/wall_motion.hpp); the law's keys are checked by wall_motions().
+      {"motion",
+       {{"law", V::string, dims::none, true, {"harmonic", "wave_maker", "table"}, ""},
+        {"direction", V::vector, dims::none, true, {}, ""},
+        {"amplitude", V::number, dims::length, false, {}, ""},
+        {"period", V::number, dims::time, false, {}, ""},
+        {"frequency", V::number, per_time, false, {}, ""},
+        {"angular_frequency", V::number, per_time, false, {}, ""},
+        {"file", V::string, dims::none, false, {}, ""}}},
   };
   return types;
 }
@@ -52,6 +64,13 @@ const std::vector<TypeSchema>& probe_types() {
        {{"field", V::string, dims::none, true, {}, ""},
         {"statistic", V::string, dims::none, false, {"mean", "min", "max", "sum", "count"},
          "mean"}}},
+      // Fluid probes (case/fluid_probes.hpp, case/wall_force_probe.hpp): mean pressure near a
+      // point, free-surface elevation on a vertical line, surge-front position, wall force.
+      {"pressure", {{"point", V::vector, dims::length, true, {}, ""}, {"radius", V::number, dims::length, true, {}, ""}}},
+      {"surface_elevation",
+       {{"point", V::vector, dims::length, true, {}, ""}, {"width", V::number, dims::length, false, {}, ""}}},
+      {"surge_front", {{"direction", V::vector, dims::none, true, {}, ""}}},
+      {"wall_force", {}},
   };
   return types;
 }

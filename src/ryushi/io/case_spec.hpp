@@ -12,6 +12,7 @@
 
 #include "ryushi/core/kind.hpp"
 #include "ryushi/core/types.hpp"
+#include "ryushi/kernels/lattice_constants.hpp"
 
 namespace ryushi::io {
 
@@ -77,6 +78,7 @@ struct BodySpec {
   std::string csv_file;          ///< particles from CSV (x, y[, z], kind, body[, spacing])
   Real spacing = 0;              ///< m; 0 = simulation.particle_spacing
   Point lattice_offset;          ///< in units of spacing; default 0.5 in every direction
+  kernels::Packing lattice = kernels::Packing::square;  ///< square/cubic or hexagonal/fcc (shapes only)
   Placement placement = Placement::inside;
   int wall_layers = 0;           ///< wall particles next to the boundary
   int dummy_layers = 0;          ///< dummy particles behind the wall layers
@@ -100,7 +102,7 @@ struct BoundarySpec {
 /// A probe writes one CSV time series.
 struct ProbeSpec {
   std::string name;
-  std::string type;          ///< "field" (statistic of a field over a region); later issues add more
+  std::string type;          ///< a probe_types() name: "field", "pressure", "surface_elevation", "surge_front", "wall_force"
   std::string field;         ///< field label, e.g. "number_density"
   std::string statistic = "mean";  ///< "mean", "min", "max", "sum", "count"
   RegionSpec region;
@@ -111,6 +113,8 @@ struct ProbeSpec {
 
 struct OutputSpec {
   Real interval = 0;                 ///< s between VTU snapshots; 0 = first and last step only
+  /// s between probe samples (first and last step always); 0 = every step; unset = at the snapshots
+  std::optional<Real> probe_interval;
   std::vector<std::string> fields;   ///< labels to write; empty = every field
   std::string picture_field = "kind";///< field the PNG picture is coloured by
   bool picture = true;               ///< render a PNG of the last snapshot

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ryushi/core/error.hpp"
 
@@ -67,6 +68,97 @@ TEST(LatticeConstants, RejectsRadiiWithoutNeighbours) {
   EXPECT_THROW(lattice_constants<3>(0.5), InputError);
   EXPECT_THROW(lattice_constants<2>(2.1, 0.0), InputError);
   EXPECT_THROW(lattice_constants<3>(std::nan(""), 1.0), InputError);
+}
+
+// --- hexagonal packing (triangular 2D, fcc 3D), against the lattices written out here ------------
+
+/// n0, r^2-weighted sum and neighbour count over the points p of an explicit lattice patch.
+template <int dim, class Points>
+LatticeConstants brute_force(const Points& points, Real re) {
+  Real n = 0, r2w = 0;
+  int count = 0;
+  for (const Vec<dim>& p : points) {
+    const Real r = p.norm();
+    if (r == 0 || !(r < re)) continue;
+    n += re / r - 1;
+    r2w += r * r * (re / r - 1);
+    ++count;
+  }
+  return {n, r2w / n, count};
+}
+
+std::vector<Vec<2>> triangular_patch(Real l0, int m) {  // a (i + j/2, j sqrt(3)/2)
+  const Real a = l0 * std::sqrt(2 / std::sqrt(3.0));
+  std::vector<Vec<2>> out;
+  for (int j = -m; j <= m; ++j)
+    for (int i = -2 * m; i <= 2 * m; ++i) out.emplace_back(a * (i + 0.5 * j), a * std::sqrt(3.0) / 2 * j);
+  return out;
+}
+
+std::vector<Vec<3>> fcc_patch(Real l0, int m) {  // cube edge c, basis 0, (c/2)(1,1,0) and cyclic
+  const Real c = std::cbrt(4.0) * l0;
+  const Vec<3> basis[] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  std::vector<Vec<3>> out;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -m; k <= m; ++k)
+        for (const auto& b : basis) out.push_back(c * (Vec<3>(i, j, k) + b));
+  return out;
+}
+
+TEST(LatticeConstants, HexagonalMatchesBruteForceSum) {
+  for (const Real re : {1.5, 2.1, 3.1, 4.0}) {
+    for (const Real l0 : {1.0, 0.01}) {
+      SCOPED_TRACE(testing::Message() << "re/l0 " << re << ", l0 " << l0);
+      const auto b2 = brute_force<2>(triangular_patch(l0, 8), re * l0);
+      const auto c2 = lattice_constants<2>(re, l0, Packing::hexagonal);
+      EXPECT_NEAR(c2.n0, b2.n0, 1e-12 * b2.n0);
+      EXPECT_NEAR(c2.lambda0, b2.lambda0, 1e-12 * b2.lambda0);
+      EXPECT_EQ(c2.neighbours, b2.neighbours);
+      const auto b3 = brute_force<3>(fcc_patch(l0, 4), re * l0);
+      const auto c3 = lattice_constants<3>(re, l0, Packing::hexagonal);
+      EXPECT_NEAR(c3.n0, b3.n0, 1e-12 * b3.n0);
+      EXPECT_NEAR(c3.lambda0, b3.lambda0, 1e-12 * b3.lambda0);
+      EXPECT_EQ(c3.neighbours, b3.neighbours);
+    }
+  }
+}
+
+TEST(LatticeConstants, HexagonalShellsByHand) {
+  // 2D: shells at a (6), sqrt 3 a (6), 2 a (6), sqrt 7 a (12), 3 a (6), sqrt 12 a (6),
+  // sqrt 13 a (12) with a = 1.0746 l0; re = 2.1 l0 < 2 a = 2.149 l0.
+  EXPECT_EQ(lattice_constants<2>(2.1, 1, Packing::hexagonal).neighbours, 12);
+  EXPECT_EQ(lattice_constants<2>(3.1, 1, Packing::hexagonal).neighbours, 30);
+  EXPECT_EQ(lattice_constants<2>(4.0, 1, Packing::hexagonal).neighbours, 54);
+  // re = 1.5 l0: only the six at a: n0 = 6 (re/a - 1), lambda0 = a^2.
+  const Real a = std::sqrt(2 / std::sqrt(3.0));
+  const auto c2 = lattice_constants<2>(1.5, 1, Packing::hexagonal);
+  EXPECT_DOUBLE_EQ(c2.n0, 6 * (1.5 / a - 1));
+  EXPECT_NEAR(c2.lambda0, a * a, 1e-15);
+  // 3D fcc: 12 at c/sqrt 2 = 1.1225 l0, 6 at c = 1.5874 l0, 24 at c sqrt(3/2) = 1.944 l0.
+  const Real d1 = std::cbrt(4.0) / std::sqrt(2.0);
+  const auto c3 = lattice_constants<3>(1.5, 1, Packing::hexagonal);
+  EXPECT_EQ(c3.neighbours, 12);
+  EXPECT_DOUBLE_EQ(c3.n0, 12 * (1.5 / d1 - 1));
+  EXPECT_EQ(lattice_constants<3>(2.1, 1, Packing::hexagonal).neighbours, 12 + 6 + 24);
+  // Inside the first shell: no neighbours.
+  EXPECT_THROW(lattice_constants<2>(1.07, 1, Packing::hexagonal), InputError);
+  EXPECT_THROW(lattice_constants<3>(1.12, 1, Packing::hexagonal), InputError);
+}
+
+TEST(LatticeConstants, PackingLatticeHasL0ToTheDimPerParticle) {
+  for (const Real l0 : {1.0, 0.02}) {
+    const auto h2 = packing_lattice<2>(Packing::hexagonal, l0);
+    EXPECT_TRUE(h2.even_sum);
+    EXPECT_NEAR(2 * h2.step.prod(), l0 * l0, 1e-15);  // half the points of the grid s
+    const auto h3 = packing_lattice<3>(Packing::hexagonal, l0);
+    EXPECT_NEAR(2 * h3.step.prod(), l0 * l0 * l0, 1e-15);
+    const auto q3 = packing_lattice<3>(Packing::square, l0);
+    EXPECT_FALSE(q3.even_sum);
+    EXPECT_EQ(q3.step, Vec<3>::Constant(l0));
+  }
+  EXPECT_EQ(to_string(Packing::hexagonal), "hexagonal");
+  EXPECT_THROW(packing_lattice<2>(Packing::hexagonal, 0), InputError);
 }
 
 }  // namespace

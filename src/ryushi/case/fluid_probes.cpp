@@ -1,0 +1,117 @@
+#include "ryushi/case/fluid_probes.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+namespace ryushi::cases {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string probe_where(const io::ProbeSpec& spec) {
+  return fmt::format("{}: probe '{}'", spec.source.where(), spec.name);
+}
+
+/// The unit vector opposite gravity; the last axis when gravity is zero or absent.
+template <int dim>
+Vec<dim> vertical(const io::Point& gravity) {
+  Vec<dim> g = Vec<dim>::Zero();
+  for (int k = 0; k < dim && k < static_cast<int>(gravity.size()); ++k)
+    g[k] = gravity[static_cast<std::size_t>(k)];
+  if (g.norm() > 0) return -g / g.norm();
+  Vec<dim> up = Vec<dim>::Zero();
+  up[dim - 1] = 1;
+  return up;
+}
+
+}  // namespace
+
+template <int dim>
+PressureProbe<dim>::PressureProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+    : name_(spec.name),
+      region_(spec.region, setup.body_ids, 1e-9 * setup.l0),
+      point_(probe_vector<dim>(spec, "point")),
+      radius_(probe_number(spec, "radius", 0)),
+      source_(spec.source) {
+  if (!(radius_ > 0))
+    throw InputError(fmt::format("{}: key 'radius' must be > 0 (got {})", probe_where(spec), radius_));
+}
+
+template <int dim>
+double PressureProbe<dim>::pressure(const ParticleStore<dim>& particles) const {
+  if (!particles.template has<field::Pressure>())
+    throw InputError(fmt::format("{}: probe '{}': no field 'pressure' in this run (a fluid solver writes it)",
+                                 source_.where(), name_));
+  const auto& x = particles.template get<field::Position>();
+  const auto& kind = particles.template get<field::ParticleKind>();
+  const auto& p = particles.template get<field::Pressure>();
+  double sum = 0;
+  long count = 0;
+  for (Index i : region_.select(particles)) {
+    const auto k = static_cast<std::size_t>(i);
+    if ((kind[k] == Kind::fluid || kind[k] == Kind::wall) && (x[k] - point_).norm() <= radius_) {
+      sum += p[k];
+      ++count;
+    }
+  }
+  return count > 0 ? sum / static_cast<double>(count) : nan;
+}
+
+template <int dim>
+SurfaceElevationProbe<dim>::SurfaceElevationProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+    : name_(spec.name),
+      region_(spec.region, setup.body_ids, 1e-9 * setup.l0),
+      point_(probe_vector<dim>(spec, "point")),
+      up_(vertical<dim>(setup.gravity)),
+      width_(probe_number(spec, "width", setup.l0)),
+      l0_(setup.l0) {
+  if (!(width_ > 0))
+    throw InputError(fmt::format("{}: key 'width' must be > 0 (got {})", probe_where(spec), width_));
+}
+
+template <int dim>
+double SurfaceElevationProbe<dim>::elevation(const ParticleStore<dim>& particles) const {
+  const auto& x = particles.template get<field::Position>();
+  const auto& kind = particles.template get<field::ParticleKind>();
+  double top = -std::numeric_limits<double>::infinity();
+  for (Index i : region_.select(particles)) {
+    const auto k = static_cast<std::size_t>(i);
+    if (kind[k] != Kind::fluid) continue;
+    const Vec<dim> d = x[k] - point_;
+    if ((d - d.dot(up_) * up_).norm() <= width_) top = std::max(top, x[k].dot(up_));
+  }
+  return std::isfinite(top) ? top + 0.5 * l0_ : nan;
+}
+
+template <int dim>
+SurgeFrontProbe<dim>::SurgeFrontProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+    : name_(spec.name),
+      region_(spec.region, setup.body_ids, 1e-9 * setup.l0),
+      direction_(probe_vector<dim>(spec, "direction")),
+      l0_(setup.l0) {
+  if (!(direction_.norm() > 0))
+    throw InputError(fmt::format("{}: key 'direction' must not be zero", probe_where(spec)));
+  direction_.normalize();
+}
+
+template <int dim>
+double SurgeFrontProbe<dim>::front(const ParticleStore<dim>& particles) const {
+  const auto& x = particles.template get<field::Position>();
+  const auto& kind = particles.template get<field::ParticleKind>();
+  double front = -std::numeric_limits<double>::infinity();
+  for (Index i : region_.select(particles))
+    if (kind[static_cast<std::size_t>(i)] == Kind::fluid)
+      front = std::max(front, x[static_cast<std::size_t>(i)].dot(direction_));
+  return std::isfinite(front) ? front + 0.5 * l0_ : nan;
+}
+
+template class PressureProbe<2>;
+template class PressureProbe<3>;
+template class SurfaceElevationProbe<2>;
+template class SurfaceElevationProbe<3>;
+template class SurgeFrontProbe<2>;
+template class SurgeFrontProbe<3>;
+
+}  // namespace ryushi::cases

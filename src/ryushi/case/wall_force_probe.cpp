@@ -1,0 +1,70 @@
+#include "ryushi/case/wall_force_probe.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "ryushi/operators/pair_loop.hpp"
+
+namespace ryushi::cases {
+
+template <int dim>
+WallForceProbe<dim>::WallForceProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+    : name_(spec.name), region_(spec.region, setup.body_ids, 1e-9 * setup.l0), source_(spec.source) {}
+
+template <int dim>
+std::vector<std::string> WallForceProbe<dim>::columns() const {
+  std::vector<std::string> c = {"fx", "fy"};
+  if constexpr (dim == 3) c.push_back("fz");
+  return c;
+}
+
+template <int dim>
+std::vector<double> WallForceProbe<dim>::sample(const Context<dim>& ctx) {
+  const Vec<dim> f = force(ctx);
+  return std::vector<double>(f.data(), f.data() + dim);
+}
+
+template <int dim>
+Vec<dim> WallForceProbe<dim>::force(const Context<dim>& ctx) {
+  const auto& s = ctx.particles;
+  if (!s.template has<field::Pressure>())
+    throw InputError(fmt::format("{}: probe '{}': no field 'pressure' in this run (a fluid solver writes it)",
+                                 source_.where(), name_));
+  const auto& x = s.template get<field::Position>();
+  const auto& kind = s.template get<field::ParticleKind>();
+  const auto& p = s.template get<field::Pressure>();
+  x_.clear();
+  p_.clear();
+  for (Index i : region_.select(s))
+    if (kind[static_cast<std::size_t>(i)] == Kind::wall) {
+      x_.push_back(x[static_cast<std::size_t>(i)]);
+      p_.push_back(p[static_cast<std::size_t>(i)]);
+    }
+  const auto walls = static_cast<Index>(x_.size());
+  for (Index i = 0; i < s.local_count(); ++i)
+    if (kind[static_cast<std::size_t>(i)] == Kind::fluid) {
+      x_.push_back(x[static_cast<std::size_t>(i)]);
+      p_.push_back(p[static_cast<std::size_t>(i)]);
+    }
+  Vec<dim> total = Vec<dim>::Zero();
+  if (walls == 0 || static_cast<Index>(x_.size()) == walls) return total;
+  const Real re = ctx.gradient.re;
+  if (!search_ || search_->radius() != re)
+    search_.emplace(ctx.search.box(), re, neighbors::OutsidePolicy::exclude);
+  search_->build(std::span<const Vec<dim>>(x_.data(), x_.size()), walls, pairs_);
+  const std::span<const Vec<dim>> xs(x_.data(), x_.size());
+  for (Index j = 0; j < walls; ++j) {
+    const Real pj = p_[static_cast<std::size_t>(j)];
+    operators::for_each_weighted_neighbor<dim>(
+        j, xs, pairs_.of(j), re, [&](Index i, const Vec<dim>& dx, Real r2, Real w) {
+          if (i >= walls) total -= (p_[static_cast<std::size_t>(i)] + pj) * (w / r2) * dx;  // dx = x_i - x_j
+        });
+  }
+  return (std::pow(ctx.l0, dim) * Real(dim) / ctx.gradient.lattice.n0) * total;
+}
+
+template class WallForceProbe<2>;
+template class WallForceProbe<3>;
+
+}  // namespace ryushi::cases
