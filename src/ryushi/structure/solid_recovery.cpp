@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "ryushi/core/parallel.hpp"
-#include "ryushi/kernels/pair_radius.hpp"
 #include "ryushi/operators/local_fit.hpp"
+#include "ryushi/structure/bond_neighbourhood.hpp"
 #include "ryushi/structure/solid_fields.hpp"
 
 namespace ryushi::structure {
@@ -15,18 +15,14 @@ Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::spa
                                   const neighbors::BondList<dim>& bonds, Real re, std::span<const Real> radius) {
   const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
   const auto ii = static_cast<std::size_t>(i);
-  auto radius_of = [&](std::size_t k) { return radius.empty() ? re : radius[k]; };
+  auto radius_of = [&](Index k) { return radius.empty() ? re : radius[static_cast<std::size_t>(k)]; };
   std::vector<Vec<dim>> dxs, dus;
   std::vector<Real> ws;
-  bonds.for_each_bond(i, [&](Index j, Index b) {
-    const auto jj = static_cast<std::size_t>(j);
-    const Vec<dim> dx = x[jj] - x[ii];
-    dxs.push_back(dx);
-    dus.push_back(u[jj] - u[ii]);
-    ws.push_back(broken[static_cast<std::size_t>(b)] ? 0 : kernels::pair_weight(dx.norm(), radius_of(ii), radius_of(jj)));
-  });
+  bond_neighbourhood<dim>(i, x, bonds, radius_of, [&](Index, Index b) { return !broken[static_cast<std::size_t>(b)]; },
+                          dxs, ws);
+  bonds.for_each_bond(i, [&](Index j, Index) { dus.push_back(u[static_cast<std::size_t>(j)] - u[ii]); });
   operators::LocalFitWeights<dim> fit;
-  if (!operators::quadratic_fit_weights<dim>(dxs, ws, radius_of(ii), fit) &&
+  if (!operators::quadratic_fit_weights<dim>(dxs, ws, radius_of(i), fit) &&
       !operators::linear_fit_weights<dim>(dxs, ws, fit))
     return Tensor<dim>::Zero();
   Tensor<dim> g = Tensor<dim>::Zero();

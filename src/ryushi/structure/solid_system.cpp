@@ -10,6 +10,7 @@
 #include "ryushi/kernels/pair_radius.hpp"
 #include "ryushi/linsolve/row_assembly.hpp"
 #include "ryushi/operators/local_fit.hpp"
+#include "ryushi/structure/bond_neighbourhood.hpp"
 
 namespace ryushi::structure {
 
@@ -128,11 +129,7 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
     std::vector<Vec<dim>> dxs;
     std::vector<Real> ws;
-    bonds.for_each_bond(i, [&](Index j, Index b) {
-      const Vec<dim> dx = in.x[static_cast<std::size_t>(j)] - in.x[static_cast<std::size_t>(i)];
-      dxs.push_back(dx);
-      ws.push_back(usable(j, b) ? kernels::pair_weight(dx.norm(), radius_of(i), radius_of(j)) : 0);
-    });
+    bond_neighbourhood<dim>(i, in.x, bonds, radius_of, usable, dxs, ws);
     local[static_cast<std::size_t>(k)] = local_rows<dim>(in, i, dxs, ws, radius_of(i));
   });
   for (Index k = 0; k < blocks; ++k) {

@@ -32,16 +32,17 @@ RotationDivergenceForm form_of(const std::string& s) {
 /// uniform). The neighbour search covers re, so no spacing may exceed l0.
 template <int dim>
 std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vector<bool>& in_system,
-                                 Real re, Real l0) {
+                                 Real re, Real l0, const std::string& case_file) {
   if (!store.template has<ryushi::field::Spacing>()) return {};
   const auto& spacing = store.template get<ryushi::field::Spacing>();
   bool uniform = true;
   for (std::size_t i = 0; i < in_system.size(); ++i) {
     if (!in_system[i]) continue;
     if (spacing[i] > l0 * (1 + 1e-9))
-      throw InputError(fmt::format("solid particle {} has spacing {} m, larger than simulation.particle_spacing "
-                                   "= {} m: set particle_spacing to the largest spacing of the arrangement "
-                                   "(it sets the neighbour search radius)", i, spacing[i], l0));
+      throw InputError(fmt::format("{}: key 'simulation.particle_spacing': solid particle {} (id {}) has spacing {} m, "
+                                   "larger than particle_spacing = {} m: set particle_spacing to the largest spacing "
+                                   "of the arrangement (it sets the neighbour search radius)", case_file, i,
+                                   store.template get<ryushi::field::Id>()[i], spacing[i], l0));
     uniform = uniform && std::abs(spacing[i] - l0) <= 1e-9 * l0;
   }
   if (uniform) return {};
@@ -95,7 +96,7 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   ctx.update_neighbors();
   const Real re = ctx.laplacian.re;
   const auto x = ctx.positions();
-  const std::vector<Real> radius = particle_radii(store, in_system, re, ctx.l0);
+  const std::vector<Real> radius = particle_radii(store, in_system, re, ctx.l0, spec_.file);
   auto radius_of = [&](std::size_t i) { return radius.empty() ? re : radius[i]; };
   auto bonds = neighbors::BondList<dim>::from_neighbors(ctx.neighbors, x, [&](Index i, Index j) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);

@@ -57,6 +57,23 @@ TEST(StaticSolidScheme, UnheldBodyIsAnInputErrorNamingIt) {
   }
 }
 
+TEST(StaticSolidScheme, SpacingAboveParticleSpacingNamesTheFileAndKey) {
+  std::string text = block_case(R"(
+[boundary.left]
+type = "displacement"
+region = { shape = { type = "rectangle", min = [-0.1, -0.1], max = [0.1, 0.7] } }
+)");
+  text.replace(text.find("lattice_offset"), 0, "spacing = 0.2\n");
+  try {
+    run_case(text, "coarse_body");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("coarse_body.toml: key 'simulation.particle_spacing': solid particle"), std::string::npos) << what;
+    EXPECT_NE(what.find("has spacing 0.2 m"), std::string::npos) << what;
+  }
+}
+
 TEST(StaticSolidScheme, PartlyHeldBodyIsASingularSystemError) {
   // u_x = 0 on the left face only: the body may still translate in y.
   const std::string bc = R"(
