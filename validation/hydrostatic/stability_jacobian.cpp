@@ -10,13 +10,15 @@
 // LATTICE=square|hexagonal (the packing of fluid and walls, and of n0, lambda0),
 // ROWS=n (water depth in rows), SETTLE=k (settled start: k steps with the fluid velocities zeroed after each, before the
 // settle steps), SETTLE_N0=1 (then n0, lambda0 of each radius from that packing),
-// SHIFTING=a, GAMMA, SRELAX, VISC, COLL, BETA, G (gravity), REGRAD, RELAP (radii / l0), NOCLAMP=1; DUMP=1 prints the leading mode per particle; RUN=k prints the max speed every k
+// HS=1|2 (higher-order source, + error compensation), POSC=c (x = x* + c dt u'), DS=d (dynamic
+// stabilization below d l0, dynamic_stabilization.hpp), SHIFTING=a, GAMMA, SRELAX, VISC, COLL, BETA, G (gravity), REGRAD, RELAP (radii / l0), NOCLAMP=1; DUMP=1 prints the leading mode per particle; RUN=k prints the max speed every k
 // steps of the settle run instead of the Jacobian.
 #include <cstdio>
 #include <Eigen/Eigenvalues>
 #include "ryushi/case/context.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
 #include "ryushi/fluid/collision.hpp"
+#include "ryushi/fluid/dynamic_stabilization.hpp"
 #include "ryushi/fluid/explicit_step.hpp"
 #include "ryushi/fluid/free_surface.hpp"
 #include "ryushi/fluid/pressure_gradient.hpp"
@@ -63,8 +65,36 @@ struct Stepper {
     operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
     mark_free_surface<2>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, params.beta});
     std::vector<Real> b(ctx.particles.local_count(), 0.0); source->compute(ctx, params, dt, b);
-    auto sys = assemble_pressure_system<2>(ctx, params, dt, b); solve_pressure<2>(ctx, params, sys, *solver, "s"); correct<2>(ctx, params, dt);
+    if (getenv("HS")) higher_order_source(ctx, dt, b);
+    auto sys = assemble_pressure_system<2>(ctx, params, dt, b); solve_pressure<2>(ctx, params, sys, *solver, "s");
+    auto& x = ctx.particles.get<field::Position>(); auto& u = ctx.particles.get<field::Velocity>();
+    const auto x_star = x; const auto u_star = u;
+    correct<2>(ctx, params, dt);
+    if (const char* c = getenv("POSC"))  // x^{n+1} = x* + c dt u' (1 = the library's)
+      for (size_t k = 0; k < x.size(); ++k) x[k] = x_star[k] + atof(c) * (x[k] - x_star[k]);
+    stabilize_pairs<2>(ctx, params, dt);  // DS=d (params.dynamic_stabilization; 0 = off)
     shift_particles<2>(ctx, params);
+  }
+  // HS=1: Khayyer & Gotoh 2009 higher-order source b_i = -rho/(n0 dt) sum_j re/r^3 (x_ij . u_ij) at the
+  // number-density radius (replaces the source); HS=2: plus the error compensation of Khayyer &
+  // Gotoh 2011 (ECS-like): + |dt/n0 Dn/Dt| rho/dt^2 (n* - n0)/n0 (each weighted by the other's size).
+  void higher_order_source(cases::Context<2>& ctx, Real dt, std::vector<Real>& b) {
+    const auto& kind = ctx.particles.get<field::ParticleKind>(); const auto& u = ctx.particles.get<field::Velocity>();
+    const auto& nd = ctx.particles.get<field::NumberDensity>(); const auto x = ctx.positions();
+    const Real re = ctx.number_density.re, n0 = ctx.number_density.lattice.n0, rho = params.density;
+    for (Index i = 0; i < ctx.particles.local_count(); ++i) {
+      if (!has_pressure(kind[i])) { b[i] = 0; continue; }
+      Real dndt = 0;  // Dn/Dt = -sum re/r^3 (x_ij . u_ij)
+      for (const Index j : ctx.neighbors.of(i)) {
+        if (j == i || !has_pressure(kind[j])) continue;
+        const Vec<2> dx = x[j] - x[i]; const Real r = dx.norm();
+        if (r >= re || r <= 0) continue;
+        dndt -= re / (r * r * r) * dx.dot(u[j] - u[i]);
+      }
+      b[i] = rho / (n0 * dt) * dndt;
+      if (atoi(getenv("HS")) == 2) b[i] += std::abs(dt / n0 * dndt) * rho / (dt * dt) * (nd[i] - n0) / n0
+                                          + std::abs((nd[i] - n0) / n0) * rho / (n0 * dt) * dndt;
+    }
   }
 };
 int main(int argc, char** argv) {
@@ -84,6 +114,7 @@ int main(int argc, char** argv) {
   if (const char* s = getenv("VISC")) st.params.viscosity = atof(s);
   if (const char* s = getenv("COLL")) st.params.collision_distance = atof(s);
   if (const char* s = getenv("BETA")) st.params.beta = atof(s);
+  if (const char* s = getenv("DS")) st.params.dynamic_stabilization = atof(s);
   st.solver = linsolve::make_linear_solver(st.params.solver);
   const auto& kind0 = ctx.particles.get<field::ParticleKind>();
   if (const char* k = getenv("SETTLE")) {  // settled start: k steps with the velocities zeroed after each

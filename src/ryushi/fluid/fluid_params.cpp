@@ -38,6 +38,8 @@ MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec) {
   p.clamp_negative_pressure = f.clamp_negative_pressure;
   p.collision_distance = f.collision_distance;
   p.restitution = f.restitution;
+  p.settle_steps = f.settle_steps;
+  p.dynamic_stabilization = f.dynamic_stabilization;
   p.fixed_time_step = spec.simulation.time_step;
   p.courant = f.courant;
   p.diffusion_number = f.diffusion_number;

@@ -24,6 +24,11 @@ struct MpsFluidParams {
   Real restitution = 0.2;
   /// "minimum" or "corrected" (pressure_gradient.hpp); not a case key yet (diagnostics only).
   std::string pressure_gradient = "minimum";
+  /// Settled start: this many steps before t = 0 with the fluid velocities zeroed after each
+  /// (mps_fluid_scheme.hpp); 0 = off.
+  int settle_steps = 0;
+  /// d/l0 of the dynamic stabilization (dynamic_stabilization.hpp; 0 = off).
+  Real dynamic_stabilization = 0;
   Real shifting = 0;            ///< a of the particle shifting (0 = off; shifting.hpp); not a case key yet
   /// Every this many steps the particles are put back in the neighbour search's spatial
   /// (Morton cell) order (ParticleStore::permute), so the search takes its sorted fast path and

@@ -10,6 +10,7 @@
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/fluid/collision.hpp"
+#include "ryushi/fluid/dynamic_stabilization.hpp"
 #include "ryushi/fluid/explicit_step.hpp"
 #include "ryushi/fluid/free_surface.hpp"
 #include "ryushi/fluid/pressure_gradient.hpp"
@@ -90,15 +91,25 @@ void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   attach_wall_motions<dim>(ctx.particles, motions_, ctx.time);
   ctx.update_neighbors();
   update_number_density<dim>(ctx, params_.beta);
+  for (int s = 0; s < params_.settle_steps; ++s) {
+    advance(ctx, true);
+    ++settle_steps_done_;
+  }
 }
 
 template <int dim>
 Real MpsFluidScheme<dim>::step(cases::Context<dim>& ctx) {
-  const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time, max_wall_speed<dim>(motions_));
-  const std::string when = fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
+  return advance(ctx, false);
+}
+
+template <int dim>
+Real MpsFluidScheme<dim>::advance(cases::Context<dim>& ctx, bool settling) {
+  const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time, settling ? 0 : max_wall_speed<dim>(motions_));
+  const std::string when = settling ? fmt::format("settle step {} (before t = 0)", settle_steps_done_ + 1)
+                                    : fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
 
   auto t0 = Clock::now();
-  move_walls<dim>(ctx.particles, motions_, ctx.time + dt);
+  if (!settling) move_walls<dim>(ctx.particles, motions_, ctx.time + dt);
   if (params_.reorder_interval > 0 && ctx.step % params_.reorder_interval == 0) restore_spatial_order<dim>(ctx);
   ctx.update_neighbors();
   seconds_neighbors_ += seconds_since(t0);
@@ -130,9 +141,20 @@ Real MpsFluidScheme<dim>::step(cases::Context<dim>& ctx) {
 
   t0 = Clock::now();
   correct<dim>(ctx, params_, dt);
+  const Index stabilized = stabilize_pairs<dim>(ctx, params_, dt);
+  if (!settling) stabilized_pairs_ += static_cast<double>(stabilized);
   if (params_.shifting > 0) shift_particles<dim>(ctx, params_);
   check_fluid_finite<dim>(ctx, ctx.step + 1, ctx.time + dt);
+  if (settling) {
+    auto& u = ctx.particles.template get<field::Velocity>();
+    const auto& kind = ctx.particles.template get<field::ParticleKind>();
+    parallel_for(ctx.particles.local_count(), [&](Index i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (kind[k] == Kind::fluid) u[k].setZero();
+    });
+  }
   seconds_correction_ += seconds_since(t0);
+  if (settling) return dt;
 
   ++steps_;
   iterations_sum_ += last_solve_.iterations;
@@ -151,6 +173,8 @@ std::map<std::string, double> MpsFluidScheme<dim>::statistics() const {
           {"pressure_residual_max", residual_max_},
           {"pressure_unknowns_max", unknowns_max_},
           {"collisions", collisions_},
+          {"stabilized_pairs", stabilized_pairs_},
+          {"settle_steps", static_cast<double>(settle_steps_done_)},
           {"time_step_min", dt_min_},
           {"time_step_max", dt_max_},
           {"seconds_neighbor_search", seconds_neighbors_},

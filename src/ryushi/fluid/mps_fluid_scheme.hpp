@@ -11,14 +11,22 @@
 //      Poisson equation over fluid + wall particles, solved by the linear-solver interface
 //      (pressure_poisson.hpp; cg_ic by default);
 //   6. minimum-form pressure gradient, velocity and position correction (pressure_gradient.hpp);
+//      the dynamic stabilization where MpsFluidParams::dynamic_stabilization > 0
+//      (dynamic_stabilization.hpp; [mps_fluid] dynamic_stabilization, off by default);
 //      then particle shifting where MpsFluidParams::shifting > 0 (shifting.hpp; off, no case key);
 //   7. check: a NaN/infinity is a NumericalError naming the step, the particle and its id.
 // Moving walls ([boundary.*] type "motion", wall_motion.hpp): before step 2 the wall and dummy
 // particles of each motion are put at x0 + d(t + dt) e with velocity d'(t + dt) e, and the
 // largest wall speed enters the Courant limit of step 1. Other walls stay fixed.
+// Settled start (MpsFluidParams::settle_steps = N > 0, [mps_fluid] settle_steps): initialize()
+// runs N full steps 1-7 (gravity included) before t = 0, the walls fixed, the fluid velocities
+// set to zero after each, ctx.time and ctx.step not advanced, not counted in statistics()
+// (except "settle_steps"). The water starts from the packing it settles into under its own
+// weight (with its pressure), without the free-fall transient of the first steps from the
+// lattice (validation/hydrostatic/README.md).
 // statistics(): pressure_iterations_mean/max, pressure_residual_max, pressure_unknowns_max,
-// collisions, time_step_min/max, and the seconds (summed over steps) of each part: neighbour
-// search, explicit part (prediction + collisions), number density + free surface, assembly
+// collisions, stabilized_pairs, settle_steps, time_step_min/max, and the seconds (summed over
+// steps) of each part: neighbour search, explicit part (prediction + collisions), number density + free surface, assembly
 // (source + matrix), solver setup (preconditioner), pressure solve (Krylov iterations), and
 // correction (gradient, velocity/position update, shifting, finiteness check).
 #include <memory>
@@ -50,6 +58,9 @@ class MpsFluidScheme final : public cases::TimeScheme<dim> {
   const linsolve::SolveReport& last_solve() const { return last_solve_; }
 
  private:
+  /// Steps 1-7; `settling`: walls fixed, fluid velocities zeroed after, no statistics.
+  Real advance(cases::Context<dim>& ctx, bool settling);
+
   MpsFluidParams<dim> params_;
   std::unique_ptr<PressureSource<dim>> source_;
   std::unique_ptr<linsolve::LinearSolver> solver_;
@@ -59,11 +70,13 @@ class MpsFluidScheme final : public cases::TimeScheme<dim> {
   std::vector<WallMotion<dim>> motions_;  ///< moving walls
   // Running statistics.
   long steps_ = 0;
+  long settle_steps_done_ = 0;
   double iterations_sum_ = 0;
   int iterations_max_ = 0;
   double residual_max_ = 0;
   double unknowns_max_ = 0;
   double collisions_ = 0;
+  double stabilized_pairs_ = 0;
   double dt_min_ = 0, dt_max_ = 0;
   double seconds_neighbors_ = 0, seconds_explicit_ = 0, seconds_density_ = 0, seconds_assembly_ = 0;
   double seconds_setup_ = 0, seconds_solve_ = 0, seconds_correction_ = 0;

@@ -34,9 +34,11 @@ Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& p
       throw DomainError(fmt::format("solver 'mps_fluid': no time-step limit applies at t = {} s (fluid at rest, "
                                     "no gravity, no viscosity): set simulation.time_step", time));
   }
-  // Land on end_time without a sliver of a last step (the source scales with 1/dt^2).
+  // Land on end_time without a sliver of a last step (the source scales with 1/dt^2). A
+  // remainder within round-off of dt (time summed over many fixed steps) is one step, not two
+  // halves: a halved step kicks water at rest (validation/hydrostatic/README.md).
   const Real remaining = params.end_time - time;
-  if (remaining > 0 && remaining < 2 * dt) dt = remaining <= dt ? remaining : remaining / 2;
+  if (remaining > 0 && remaining < 2 * dt) dt = remaining <= dt * (1 + 1e-9) ? remaining : remaining / 2;
   return dt;
 }
 

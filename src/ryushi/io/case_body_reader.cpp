@@ -116,8 +116,9 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
     t.check(o >= 0 && o < 1, "lattice_offset",
             fmt::format("components are fractions of spacing in [0, 1) (got {})", o));
   if (t.has("lattice")) {
-    t.check(b.shape.has_value() && !std::holds_alternative<LineShape>(*b.shape), "lattice",
-            "only for bodies with a shape other than a line (a csv_file or a line sets its own positions)");
+    t.check(!b.shape.has_value() || !std::holds_alternative<LineShape>(*b.shape), "lattice",
+            "not for a line (a line sets its own positions); for a csv_file it names the packing its particles "
+            "lie on (n0 and lambda0 come from it)");
     b.lattice = t.optional_choice("lattice", {"square", "hexagonal"}, "square") == "hexagonal"
                     ? kernels::Packing::hexagonal
                     : kernels::Packing::square;

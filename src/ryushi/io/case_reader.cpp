@@ -112,6 +112,11 @@ MpsFluidSpec read_mps_fluid(TableReader& t) {
           fmt::format("must be in [0, 1) (in units of particle_spacing; got {})", s.collision_distance));
   s.restitution = t.optional_quantity("restitution", dims::none, s.restitution);
   t.check(s.restitution >= 0 && s.restitution <= 1, "restitution", fmt::format("must be in [0, 1] (got {})", s.restitution));
+  s.settle_steps = t.optional<int>("settle_steps", s.settle_steps);
+  t.check(s.settle_steps >= 0, "settle_steps", fmt::format("must be >= 0 (got {})", s.settle_steps));
+  s.dynamic_stabilization = t.optional_quantity("dynamic_stabilization", dims::none, s.dynamic_stabilization);
+  t.check(s.dynamic_stabilization >= 0 && s.dynamic_stabilization <= 1.5, "dynamic_stabilization",
+          fmt::format("must be in [0, 1.5] (in units of particle_spacing; got {})", s.dynamic_stabilization));
   s.courant = t.optional_quantity("courant", dims::none, s.courant);
   t.check(s.courant > 0 && s.courant <= 1, "courant", fmt::format("must be in (0, 1] (got {})", s.courant));
   s.diffusion_number = t.optional_quantity("diffusion_number", dims::none, s.diffusion_number);

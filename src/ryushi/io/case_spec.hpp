@@ -158,6 +158,8 @@ struct MpsFluidSpec {
   bool clamp_negative_pressure = true;  ///< negative solved pressures set to 0
   Real collision_distance = 0.5;   ///< in units of l0: pairs closer than this collide
   Real restitution = 0.2;          ///< coefficient of the collision model, [0, 1]
+  int settle_steps = 0;            ///< settled start: steps before t = 0, velocities zeroed (0 = off)
+  Real dynamic_stabilization = 0;  ///< in units of l0: pairs closer are pushed back apart (0 = off)
   Real courant = 0.2;              ///< dt <= courant l0 / u_max (simulation.time_step = 0)
   Real diffusion_number = 0.2;     ///< dt <= diffusion_number l0^2 / nu
   std::string linear_solver = "cg_ic";  ///< linsolve backend of the pressure solve

@@ -107,6 +107,18 @@ TEST(TimeStep, CourantViscousFixedAndEndTime) {
   EXPECT_EQ(time_step<2>(ctx.particles, params, 0.01, 0.5), 1e-3);
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 1.0 - 1.5e-3), 0.75e-3, 1e-15);  // no sliver
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 1.0 - 0.4e-3), 0.4e-3, 1e-15);
+  // Time summed over fixed steps lands a round-off above end_time - 2 dt: the last two steps
+  // stay dt (not a dt and two halves).
+  params.end_time = 3.0;
+  Real t = 0;
+  int steps = 0;
+  while (t < params.end_time - 1e-12) {
+    const Real dt = time_step<2>(ctx.particles, params, 0.01, t);
+    EXPECT_GT(dt, 0.999e-3) << "step " << steps + 1 << " at t = " << t;
+    t += dt;
+    ++steps;
+  }
+  EXPECT_EQ(steps, 3000);
   params.fixed_time_step = 0;
   params.viscosity = 0;
   params.gravity = Vec<2>::Zero();

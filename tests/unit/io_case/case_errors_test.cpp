@@ -154,6 +154,16 @@ TEST(CaseErrors, DuplicateNamesAndSyntaxGiveLineAndColumn) {
   EXPECT_EQ(s.rfind(fmt::format("case.toml:{}:12: TOML syntax error:", line_of(syntax, "end_time")), 0), 0u) << s;
 }
 
+TEST(CaseErrors, LatticeKey) {
+  const auto bad = replace(small_case, "material = \"water\"\n", "material = \"water\"\nlattice = \"cubic\"\n");
+  expect_error(bad, "lattice = ", "bodies.water.lattice", "'cubic' is not allowed (expected one of square, hexagonal)");
+  const auto line = small_case + "\n[bodies.plate]\nkind = \"thin_wall\"\nmaterial = \"steel\"\nlattice = \"hexagonal\"\n"
+                                 "shape = { type = \"line\", start = [0.5, 0.1], end = [0.5, 0.4] }\n";
+  expect_error(line, "lattice = ", "bodies.plate.lattice", "not for a line");
+  const auto hex = replace(small_case, "material = \"water\"\n", "material = \"water\"\nlattice = \"hexagonal\"\n");
+  EXPECT_EQ(error_of(hex), "");
+}
+
 TEST(CaseErrors, BoundaryAndProbeRegistry) {
   const auto bc = small_case + "\n[boundary.inflow]\ntype = \"inlet\"\nregion = { bodies = [\"water\"] }\n";
   expect_error(bc, "type = \"inlet\"", "boundary.inflow.type",
