@@ -11,7 +11,8 @@ endforeach()
 add_executable(bench_solid bench_solid.cpp)
 target_link_libraries(bench_solid PRIVATE ryushi_lib)
 
-# One timed run of the MPS fluid step on the 2D dam break, split into its parts (CSV line).
+# One timed run of the MPS fluid step on a 2D or 3D dam break, split into its parts (CSV line);
+# bench/fluid_scaling.sh runs it over N and solvers.
 add_executable(bench_fluid bench_fluid.cpp)
 target_link_libraries(bench_fluid PRIVATE ryushi_lib)
 target_compile_definitions(bench_fluid PRIVATE RYUSHI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

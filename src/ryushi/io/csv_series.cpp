@@ -1,6 +1,14 @@
 #include "ryushi/io/csv_series.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iterator>
+#include <utility>
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/atomic_file.hpp"
@@ -17,30 +25,111 @@ std::string csv_quote(const std::string& field) {
   return out + "\"";
 }
 
+namespace {
+
+std::string system_error_text(int error) { return std::strerror(error); }
+
+}  // namespace
+
 CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> columns)
     : path_(std::move(path)), columns_(std::move(columns)) {
   if (columns_.empty()) throw Error("CSV series '" + path_.string() + "': no columns");
+  std::string header;
   for (std::size_t c = 0; c < columns_.size(); ++c) {
-    if (c) text_ += ',';
-    text_ += csv_quote(columns_[c]);
+    if (c) header += ',';
+    header += csv_quote(columns_[c]);
   }
-  text_ += '\n';
-  write_text_atomically(path_, text_);
+  header += '\n';
+  write_text_atomically(path_, header);
+  open_file();
+  bytes_ = header.size();
+}
+
+CsvSeries::CsvSeries(CsvSeries&& other) noexcept
+    : path_(std::move(other.path_)),
+      columns_(std::move(other.columns_)),
+      fd_(std::exchange(other.fd_, -1)),
+      device_(other.device_),
+      inode_(other.inode_),
+      bytes_(other.bytes_),
+      rows_(other.rows_) {}
+
+CsvSeries& CsvSeries::operator=(CsvSeries&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    path_ = std::move(other.path_);
+    columns_ = std::move(other.columns_);
+    fd_ = std::exchange(other.fd_, -1);
+    device_ = other.device_;
+    inode_ = other.inode_;
+    bytes_ = other.bytes_;
+    rows_ = other.rows_;
+  }
+  return *this;
+}
+
+CsvSeries::~CsvSeries() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CsvSeries::open_file() {
+  const int fd = ::open(path_.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw Error("CSV series '" + path_.string() + "': cannot open for appending: " + system_error_text(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw Error("CSV series '" + path_.string() + "': " + system_error_text(e));
+  }
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = fd;
+  device_ = static_cast<unsigned long>(st.st_dev);
+  inode_ = static_cast<unsigned long>(st.st_ino);
+}
+
+bool CsvSeries::file_is_ours() const {
+  struct stat st {};
+  return ::stat(path_.c_str(), &st) == 0 && static_cast<unsigned long>(st.st_dev) == device_ &&
+         static_cast<unsigned long>(st.st_ino) == inode_;
+}
+
+void CsvSeries::recreate_file() {
+  std::string text(bytes_, '\0');
+  std::size_t done = 0;
+  while (done < bytes_) {
+    const ssize_t got = ::pread(fd_, text.data() + done, bytes_ - done, static_cast<off_t>(done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0)
+      throw Error("CSV series '" + path_.string() + "': the file was removed and its rows cannot be read back");
+    done += static_cast<std::size_t>(got);
+  }
+  write_text_atomically(path_, text);
+  open_file();
 }
 
 void CsvSeries::append(std::span<const double> row) {
   if (row.size() != columns_.size())
     throw Error(fmt::format("CSV series '{}': a row of {} values for {} columns", path_.string(), row.size(),
                             columns_.size()));
-  const std::size_t old_size = text_.size();
-  for (std::size_t c = 0; c < row.size(); ++c) fmt::format_to(std::back_inserter(text_), "{}{}", c ? "," : "", row[c]);
-  text_ += '\n';
-  try {
-    write_text_atomically(path_, text_);
-  } catch (...) {
-    text_.resize(old_size);  // the file still holds the old rows; keep memory in step with it
-    throw;
+  if (fd_ < 0) throw Error("CSV series '" + path_.string() + "': moved from");
+  line_.clear();
+  for (std::size_t c = 0; c < row.size(); ++c) fmt::format_to(std::back_inserter(line_), "{}{}", c ? "," : "", row[c]);
+  line_ += '\n';
+  if (!file_is_ours()) recreate_file();  // throws with the file and the series unchanged
+  std::size_t done = 0;
+  while (done < line_.size()) {
+    const ssize_t wrote = ::write(fd_, line_.data() + done, line_.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) {
+      const int e = wrote < 0 ? errno : ENOSPC;
+      // Cut a partly written row off again: the file ends after the last complete row.
+      const bool cut = done == 0 || ::ftruncate(fd_, static_cast<off_t>(bytes_)) == 0;
+      throw Error(fmt::format("CSV series '{}': cannot append row {}: {}{}", path_.string(), rows_ + 1,
+                              system_error_text(e), cut ? "" : " (and the partial row could not be removed)"));
+    }
+    done += static_cast<std::size_t>(wrote);
   }
+  bytes_ += line_.size();
   ++rows_;
 }
 
