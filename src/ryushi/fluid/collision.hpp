@@ -11,6 +11,7 @@
 // fluid particles this conserves momentum and leaves the relative normal velocity -e v_n.
 // Every particle sums its own corrections over its pairs from the velocities before the
 // stage (each particle writes only to itself). Dummies do not collide (they sit behind walls).
+// The pair loop is correct_close_pairs (close_pairs.hpp), shared with the dynamic stabilization.
 #include "ryushi/case/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 

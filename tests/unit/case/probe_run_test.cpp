@@ -28,7 +28,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 
 TEST(ProbeReader, KeysAndErrors) {
   const auto spec = io::parse_case(
-      tank_case, "case.toml",
+      tank_case(), "case.toml",
       {"probes.p.type=\"pressure\"", "probes.p.point=[0.05, \"5 mm\"]", "probes.p.radius=\"15 mm\"",
        "probes.p.region.kinds=[\"fluid\"]", "output.probe_interval=\"5 ms\""});
   ASSERT_EQ(spec.probes.size(), 3u);
@@ -37,26 +37,26 @@ TEST(ProbeReader, KeysAndErrors) {
   EXPECT_EQ(p.values.at("point"), (std::vector<Real>{0.05, 0.005}));
   EXPECT_DOUBLE_EQ(p.values.at("radius").at(0), 0.015);
   EXPECT_DOUBLE_EQ(spec.output.probe_interval.value(), 0.005);
-  EXPECT_FALSE(io::parse_case(tank_case, "case.toml").output.probe_interval.has_value());
+  EXPECT_FALSE(io::parse_case(tank_case(), "case.toml").output.probe_interval.has_value());
 
   const std::vector<std::string> pressure = {"probes.p.type=\"pressure\"", "probes.p.point=[0.05, 0.005]",
                                              "probes.p.region.kinds=[\"fluid\"]"};
-  std::string e = error_of(tank_case, pressure);
+  std::string e = error_of(tank_case(), pressure);
   EXPECT_NE(e.find("key 'probes.p.radius': missing required key"), std::string::npos) << e;
   auto three = pressure;
   three[1] = "probes.p.point=[0.05, 0.005, 0.1]";
   three.push_back("probes.p.radius=0.01");
-  e = error_of(tank_case, three);
+  e = error_of(tank_case(), three);
   EXPECT_NE(e.find("key 'probes.p.point'"), std::string::npos) << e;
   EXPECT_NE(e.find("2"), std::string::npos) << e;
-  e = error_of(tank_case, {"probes.front.radius=0.01"});
+  e = error_of(tank_case(), {"probes.front.radius=0.01"});
   EXPECT_NE(e.find("key 'probes.front.radius': unknown key"), std::string::npos) << e;
-  e = error_of(tank_case, {"probes.front.direction=\"east\""});
+  e = error_of(tank_case(), {"probes.front.direction=\"east\""});
   EXPECT_NE(e.find("key 'probes.front.direction'"), std::string::npos) << e;
-  e = error_of(tank_case, {"output.probe_interval=-0.1"});
+  e = error_of(tank_case(), {"output.probe_interval=-0.1"});
   EXPECT_NE(e.find("key 'output.probe_interval': must be >= 0"), std::string::npos) << e;
   // Range checks of the builders: when the run is built (`ryushi check`).
-  const auto zero = io::parse_case(tank_case, "case.toml", {"probes.front.direction=[0, 0]"});
+  const auto zero = io::parse_case(tank_case(), "case.toml", {"probes.front.direction=[0, 0]"});
   e = message_of([&] { make_simulation(zero); });
   EXPECT_NE(e.find("probe 'front': key 'direction' must not be zero"), std::string::npos) << e;
 }

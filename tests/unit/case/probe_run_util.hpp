@@ -12,46 +12,23 @@
 #include "ryushi/case/particle_run.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/io/case_reader.hpp"
+#include "unit/fluid/water_tank_case.hpp"
 
 namespace ryushi::cases::test {
 
 namespace fs = std::filesystem;
 
-inline const char* tank_case = R"(
-[simulation]
-name = "tank"
-dimension = 2
-solver = "mps_fluid"
-particle_spacing = 0.01
-time_step = 1e-3
-end_time = 0.0505
-domain_min = [-0.1, -0.1]
-domain_max = [0.3, 0.4]
-gravity = [0.0, -9.81]
-
-[output]
-interval = 0.02
-picture = false
-
-[materials.water]
-model = "fluid"
-density = 1000.0
-kinematic_viscosity = 1e-6
-
-[bodies.water]
-kind = "fluid"
-material = "water"
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.1] }
-
-[bodies.tank]
-kind = "wall"
-placement = "outside"
-wall_layers = 2
-dummy_layers = 2
-open_sides = ["ymax"]
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.3] }
-
-[probes.floor]
+/// The water tank of the fluid tests (unit/fluid/water_tank_case.hpp), named "tank", to
+/// 0.0505 s at dt = 1 ms, snapshots every 0.02 s, with a floor-force and a front probe.
+inline std::string tank_case() {
+  ryushi::test::WaterTank t;
+  t.name = "tank";
+  t.time_step = "1e-3";
+  t.end_time = "0.0505";
+  t.domain_max = "[0.3, 0.4]";
+  t.output = "interval = 0.02\npicture = false";
+  t.tank_height = 0.3;
+  t.tables = R"([probes.floor]
 type = "wall_force"
 region = { kinds = ["wall"], shape = { type = "rectangle", min = [-0.1, -0.1], max = [0.3, 0.0] } }
 
@@ -60,6 +37,8 @@ type = "surge_front"
 direction = [1, 0]
 region = { kinds = ["fluid"] }
 )";
+  return ryushi::test::water_tank_case(t);
+}
 
 inline fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("ryushi_probe_test_" + name);
@@ -96,7 +75,7 @@ inline void expect_times(const std::vector<double>& got, const std::vector<doubl
 
 inline RunResult run_tank(const std::string& name, const std::vector<std::string>& set) {
   set_num_threads(1);  // a 400-particle run: threads only add barrier waits
-  auto spec = io::parse_case(tank_case, "case.toml", set);
+  auto spec = io::parse_case(tank_case(), "case.toml", set);
   ParticleRun<2> run(spec);
   RunOptions options;
   options.output_dir = scratch(name);

@@ -10,57 +10,22 @@
 #include "ryushi/fluid/mps_fluid_scheme.hpp"
 #include "ryushi/io/case_reader.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
+#include "unit/fluid/water_tank_case.hpp"
 
 namespace ryushi::fluid {
 namespace {
 
 std::string tank_case(const std::string& gravity, const std::string& end_time, const std::string& extra = "") {
-  return R"(
-[simulation]
-dimension = 2
-solver = "mps_fluid"
-particle_spacing = 0.01
-end_time = )" + end_time + R"(
-domain_min = [-0.1, -0.1]
-domain_max = [0.3, 0.3]
-gravity = )" + gravity + R"(
-[output]
-picture = false
-[materials.water]
-model = "fluid"
-density = 1000.0
-kinematic_viscosity = 1e-6
-[bodies.water]
-kind = "fluid"
-material = "water"
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.1] }
-[bodies.tank]
-kind = "wall"
-placement = "outside"
-wall_layers = 2
-dummy_layers = 2
-open_sides = ["ymax"]
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.2] }
-)" + extra;
+  ryushi::test::WaterTank t;
+  t.gravity = gravity;
+  t.end_time = end_time;
+  t.tables = extra;
+  return ryushi::test::water_tank_case(t);
 }
 
-struct Finished {
-  std::unique_ptr<cases::Simulation> sim;
-  io::RunSummary summary;
-  const cases::Context<2>& ctx() const { return dynamic_cast<const cases::ParticleRun<2>&>(*sim).context(); }
-};
+using ryushi::test::FinishedRun;
 
-Finished run_case(const std::string& text, const std::string& name) {
-  Finished f;
-  f.sim = cases::make_simulation(io::parse_case(text, name + ".toml", {}));
-  std::ostringstream log;
-  cases::RunOptions options;
-  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_fluid_" + name);
-  options.progress = false;
-  options.log = &log;
-  f.summary = f.sim->run(options).summary;
-  return f;
-}
+FinishedRun run_case(const std::string& text, const std::string& name) { return ryushi::test::run_case_text(text, name); }
 
 TEST(MpsFluidScheme, FluidAtRestWithoutGravityStaysAtRest) {
   // No gravity, no motion: the number-density source is zero up to round-off, so after 10

@@ -7,6 +7,7 @@
 #include "ryushi/case/particle_run.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/case_reader.hpp"
+#include "unit/fluid/water_tank_case.hpp"
 
 namespace ryushi::fluid {
 namespace {
@@ -14,36 +15,11 @@ namespace {
 /// 10 x 10 particles of water (l0 = 0.01 m, H = 0.1 m) in a tank of 2 wall + 2 dummy layers,
 /// fixed dt = 1 ms, gravity on.
 std::string tank(const std::string& end_time, const std::string& mps_fluid) {
-  return R"(
-[simulation]
-dimension = 2
-solver = "mps_fluid"
-particle_spacing = 0.01
-time_step = 0.001
-end_time = )" + end_time + R"(
-domain_min = [-0.1, -0.1]
-domain_max = [0.3, 0.3]
-gravity = [0.0, -9.81]
-[output]
-picture = false
-[mps_fluid]
-)" + mps_fluid + R"(
-[materials.water]
-model = "fluid"
-density = 1000.0
-kinematic_viscosity = 1e-6
-[bodies.water]
-kind = "fluid"
-material = "water"
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.1] }
-[bodies.tank]
-kind = "wall"
-placement = "outside"
-wall_layers = 2
-dummy_layers = 2
-open_sides = ["ymax"]
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.2] }
-)";
+  ryushi::test::WaterTank t;
+  t.end_time = end_time;
+  t.time_step = "0.001";
+  t.tables = "[mps_fluid]\n" + mps_fluid + "\n";
+  return ryushi::test::water_tank_case(t);
 }
 
 struct Tank {
@@ -57,13 +33,9 @@ struct Tank {
 
 Tank run(const std::string& text, const std::string& name) {
   Tank t;
-  t.sim = cases::make_simulation(io::parse_case(text, name + ".toml", {}));
-  std::ostringstream log;
-  cases::RunOptions options;
-  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_settle_" + name);
-  options.progress = false;
-  options.log = &log;
-  t.summary = t.sim->run(options).summary;
+  auto run = ryushi::test::run_case_text(text, "settle_" + name);
+  t.sim = std::move(run.sim);
+  t.summary = run.summary;
   const auto& ctx = dynamic_cast<const cases::ParticleRun<2>&>(*t.sim).context();
   const auto& s = ctx.particles;
   const auto& kind = s.get<field::ParticleKind>();

@@ -16,6 +16,7 @@
 #include "ryushi/fluid/wall_motion.hpp"
 #include "ryushi/io/case_reader.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
+#include "unit/fluid/water_tank_case.hpp"
 
 namespace ryushi::fluid {
 namespace {
@@ -177,36 +178,12 @@ TEST(WallMotion, WaveMakerMovesAThreeDimensionalPaddle) {
 }
 
 std::string shaken_tank(const std::string& boundary, const std::string& end_time = "0.25") {
-  return R"(
-[simulation]
-dimension = 2
-solver = "mps_fluid"
-particle_spacing = 0.01
-end_time = )" + end_time + R"(
-domain_min = [-0.1, -0.1]
-domain_max = [0.3, 0.3]
-gravity = [0.0, -9.81]
-[output]
-picture = false
-[materials.water]
-model = "fluid"
-density = 1000.0
-kinematic_viscosity = 1e-6
-[bodies.water]
-kind = "fluid"
-material = "water"
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.06] }
-[bodies.tank]
-kind = "wall"
-placement = "outside"
-wall_layers = 2
-dummy_layers = 2
-open_sides = ["ymax"]
-shape = { type = "rectangle", min = [0.0, 0.0], max = [0.1, 0.12] }
-[boundary.shake]
-type = "motion"
-region = { bodies = ["tank"] }
-)" + boundary;
+  ryushi::test::WaterTank t;
+  t.end_time = end_time;
+  t.water_height = 0.06;
+  t.tank_height = 0.12;
+  t.tables = "[boundary.shake]\ntype = \"motion\"\nregion = { bodies = [\"tank\"] }\n" + boundary;
+  return ryushi::test::water_tank_case(t);
 }
 
 const std::string harmonic = "law = \"harmonic\"\ndirection = [2.0, 0.0]\namplitude = \"5 mm\"\nperiod = \"1 s\"\n";
