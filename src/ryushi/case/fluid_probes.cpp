@@ -41,9 +41,7 @@ PressureProbe<dim>::PressureProbe(const io::ProbeSpec& spec, const ProbeSetup& s
 
 template <int dim>
 double PressureProbe<dim>::pressure(const ParticleStore<dim>& particles) const {
-  if (!particles.template has<field::Pressure>())
-    throw InputError(fmt::format("{}: probe '{}': no field 'pressure' in this run (a fluid solver writes it)",
-                                 source_.where(), name_));
+  require_pressure<dim>(particles, source_, name_);
   const auto& x = particles.template get<field::Position>();
   const auto& kind = particles.template get<field::ParticleKind>();
   const auto& p = particles.template get<field::Pressure>();

@@ -57,4 +57,11 @@ Vec<dim> probe_vector(const io::ProbeSpec& spec, const std::string& key) {
   return v;
 }
 
+/// InputError naming probe `name` when the run has no pressure field (a fluid solver writes it).
+template <int dim>
+void require_pressure(const ParticleStore<dim>& particles, const io::SourceRef& source, const std::string& name) {
+  if (!particles.template has<field::Pressure>())
+    throw InputError(source.where() + ": probe '" + name + "': no field 'pressure' in this run (a fluid solver writes it)");
+}
+
 }  // namespace ryushi::cases

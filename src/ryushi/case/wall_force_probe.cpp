@@ -28,9 +28,7 @@ std::vector<double> WallForceProbe<dim>::sample(const Context<dim>& ctx) {
 template <int dim>
 Vec<dim> WallForceProbe<dim>::force(const Context<dim>& ctx) {
   const auto& s = ctx.particles;
-  if (!s.template has<field::Pressure>())
-    throw InputError(fmt::format("{}: probe '{}': no field 'pressure' in this run (a fluid solver writes it)",
-                                 source_.where(), name_));
+  require_pressure<dim>(s, source_, name_);
   const auto& x = s.template get<field::Position>();
   const auto& kind = s.template get<field::ParticleKind>();
   const auto& p = s.template get<field::Pressure>();
