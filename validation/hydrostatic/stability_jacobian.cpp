@@ -6,7 +6,8 @@
 //     -isystem /usr/include/eigen3 -I/usr/include/suitesparse validation/hydrostatic/stability_jacobian.cpp
 //     B/libryushi.a -lfmt -ltomlplusplus -lumfpack -lcholmod -lamd -lHYPRE -lmpi -o /tmp/jac
 //   /tmp/jac number_density 100 0.001      (source, settle steps, dt; ~1 s)
-// Knobs (environment): GRADIENT=minimum|corrected|minimum_corrected|surface_corrected,
+// Knobs (environment): NX, NY (water width and depth in l0; 10 x 10 by default),
+// GRADIENT=minimum|corrected|minimum_corrected|surface_corrected|symmetric,
 // LATTICE=square|hexagonal (the packing of fluid and walls, and of n0, lambda0),
 // ROWS=n (water depth in rows), SETTLE=k (settled start: k steps with the fluid velocities zeroed after each, before the
 // settle steps), SETTLE_N0=1 (then n0, lambda0 of each radius from that packing),
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
   const char* src = argc > 1 ? argv[1] : "number_density";
   int settle = argc > 2 ? atoi(argv[2]) : 100;
   double dt = argc > 3 ? atof(argv[3]) : 1e-3;
-  const Real l0 = 0.01; const int nx = 10, ny = 10;
+  const Real l0 = 0.01; const int nx = getenv("NX") ? atoi(getenv("NX")) : 10, ny = getenv("NY") ? atoi(getenv("NY")) : 10;  // tank width, water depth in l0
   const bool hex = getenv("LATTICE") && std::string(getenv("LATTICE")) == "hexagonal";
   auto ctx = tank(nx, ny, l0, 4, hex ? kernels::Packing::hexagonal : kernels::Packing::square);
   Stepper st{test::water(), make_pressure_source<2>(src), nullptr};
@@ -146,10 +147,12 @@ int main(int argc, char** argv) {
     st.step(ctx, dt);
     if (getenv("RUN") && (s + 1) % atoi(getenv("RUN")) == 0) {  // history only: max speed, mean |u_x|, mean |u_y|
       const auto& u = ctx.particles.get<field::Velocity>();
-      double vmax = 0, ax = 0, ay = 0; int c = 0;
+      double vmax = 0, ax = 0, ay = 0; int c = 0; Index at = 0;
       for (Index i = 0; i < ctx.particles.local_count(); ++i) if (kind0[i] == Kind::fluid) {
-        vmax = std::max(vmax, u[i].norm()); ax += std::abs(u[i].x()); ay += std::abs(u[i].y()); ++c; }
-      std::printf("t %.3f  max speed %.3e  mean |u_x| %.3e  mean |u_y| %.3e\n", (s + 1) * dt, vmax, ax / c, ay / c);
+        if (u[i].norm() > vmax) { vmax = u[i].norm(); at = i; }
+        ax += std::abs(u[i].x()); ay += std::abs(u[i].y()); ++c; }
+      const auto& xr = ctx.particles.get<field::Position>()[at];
+      std::printf("t %.3f  max speed %.3e  mean |u_x| %.3e  mean |u_y| %.3e  fastest at (%.4f, %.4f)\n", (s + 1) * dt, vmax, ax / c, ay / c, xr.x(), xr.y());
     }
   }
   if (getenv("RUN")) return 0;

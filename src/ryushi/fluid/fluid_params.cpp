@@ -32,6 +32,7 @@ MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec) {
   p.beta = spec.mps.surface_threshold;
   const auto& f = spec.mps_fluid;
   p.pressure_source = f.pressure_source;
+  p.pressure_gradient = f.pressure_gradient;
   p.relaxation = f.relaxation;
   p.source_relaxation = f.source_relaxation;
   p.compressibility = f.compressibility;

@@ -22,7 +22,8 @@ struct MpsFluidParams {
   bool clamp_negative_pressure = true;
   Real collision_distance = 0.5;  ///< units of l0
   Real restitution = 0.2;
-  /// "minimum" or "corrected" (pressure_gradient.hpp); not a case key yet (diagnostics only).
+  /// pressure_gradient.hpp: "minimum" or "symmetric" (case key [mps_fluid] pressure_gradient);
+  /// "corrected", "minimum_corrected", "surface_corrected" for diagnostics only.
   std::string pressure_gradient = "minimum";
   /// Settled start: this many steps before t = 0 with the fluid velocities zeroed after each
   /// (mps_fluid_scheme.hpp); 0 = off.

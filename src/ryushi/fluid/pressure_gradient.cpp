@@ -69,6 +69,30 @@ Vec<dim> pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
 }
 
 template <int dim>
+Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
+  // sum (P_i + P_j) f_ij over fluid and wall j; a dummy j (no pressure of its own) takes P_i,
+  // so that a particle next to the wall sees the zeroth moment of a full neighbourhood.
+  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& p = ctx.particles.template get<field::Pressure>();
+  const Real pi = p[static_cast<std::size_t>(i)];
+  Vec<dim> weighted = Vec<dim>::Zero();
+  Vec<dim> moment = Vec<dim>::Zero();
+  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+                                             [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
+                                               const auto l = static_cast<std::size_t>(j);
+                                               const Vec<dim> f = (w / r2) * dx;
+                                               if (has_pressure(kind[l])) {
+                                                 weighted += p[l] * f;
+                                                 moment += f;
+                                               } else if (kind[l] == Kind::dummy) {
+                                                 weighted += pi * f;
+                                                 moment += f;
+                                               }
+                                             });
+  return (Real(dim) / ctx.gradient.lattice.n0) * (weighted + pi * moment);
+}
+
+template <int dim>
 void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt) {
   auto& store = ctx.particles;
   const Index n = store.local_count();
@@ -76,6 +100,7 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
   const int form = params.pressure_gradient == "corrected"           ? 1
                    : params.pressure_gradient == "minimum_corrected" ? 2
                    : params.pressure_gradient == "surface_corrected" ? 3
+                   : params.pressure_gradient == "symmetric"         ? 4
                                                                      : 0;
   const std::uint8_t* surface = form == 3 ? store.template add<field::FreeSurface>().data() : nullptr;
   std::vector<Vec<dim>> du(static_cast<std::size_t>(n), Vec<dim>::Zero());
@@ -85,6 +110,8 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
     Vec<dim> g;
     if (form == 1)
       g = corrected_pressure_gradient_at<dim>(ctx, i);
+    else if (form == 4)
+      g = symmetric_pressure_gradient_at<dim>(ctx, i);
     else if (form == 2 || (form == 3 && surface[k]))
       g = corrected_pressure_gradient_at<dim>(ctx, i, minimum_pressure_at<dim>(ctx, i));
     else
@@ -102,6 +129,8 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
 
 template Vec<2> corrected_pressure_gradient_at<2>(const cases::Context<2>&, Index);
 template Vec<3> corrected_pressure_gradient_at<3>(const cases::Context<3>&, Index);
+template Vec<2> symmetric_pressure_gradient_at<2>(const cases::Context<2>&, Index);
+template Vec<3> symmetric_pressure_gradient_at<3>(const cases::Context<3>&, Index);
 template Vec<2> pressure_gradient_at<2>(const cases::Context<2>&, Index);
 template Vec<3> pressure_gradient_at<3>(const cases::Context<3>&, Index);
 template void correct<2>(cases::Context<2>&, const MpsFluidParams<2>&, Real);

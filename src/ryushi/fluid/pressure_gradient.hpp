@@ -12,14 +12,23 @@
 //     C_i = ( sum_j w(r_ij) (x_j - x_i)(x_j - x_i)^T / r_ij^2 )^-1,
 //     exact for a linear P wherever C_i exists (one-sided surface neighbourhoods included);
 //     the uncorrected sum d/n0 sum_j ... where d/n0 * det(C_i^-1) < 0.1 (too few neighbours).
+//   "symmetric" (the pair form of SPH, Monaghan 1992, in MPS weights):
+//     <grad P>_i = d/n0 * sum_{j fluid, wall or dummy} (P_i + P_j) (x_j - x_i)/r_ij^2 w(r_ij),
+//     a dummy j (no pressure of its own) taking P_j = P_i. Exact for a linear P at an interior
+//     particle of a lattice (the 2 P_i term sums the odd moment, which vanishes there); the
+//     fluid-fluid pair forces are equal and opposite (momentum conserved); with P clamped
+//     >= 0 every pair is repulsive. Off the lattice the 2 P_i sum pushes a particle toward
+//     the middle of its neighbours: the tangential stiffness the minimum form lacks, which
+//     keeps a hexagonal packing at rest (validation/hydrostatic/README.md, sixth slice).
 //   "minimum_corrected": C_i applied to the minimum form (P_j - P^_i);
 //   "surface_corrected": that at free-surface particles (field::FreeSurface), "minimum" elsewhere.
 //
 //   u'_i = -dt/rho <grad P>_i,    u_i = u*_i + u'_i,    x_i = x*_i + dt u'_i.
 //
-// Hydrostatic stability (validation/hydrostatic/README.md): neither form keeps a square
-// lattice under gravity at rest (the minimum form's rows slide, the corrected one's pressure
-// decouples in a checkerboard).
+// Hydrostatic stability (validation/hydrostatic/README.md): no form keeps a square lattice
+// under gravity at rest (the minimum form's rows slide, the corrected one's pressure decouples
+// in a checkerboard, the symmetric one pushes the square rows into a staggered packing); the
+// symmetric form on a hexagonal packing does.
 #include "ryushi/case/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
@@ -28,6 +37,10 @@ namespace ryushi::fluid {
 /// <grad P>_i of the "minimum" form at fluid particle i (reads field::Pressure).
 template <int dim>
 Vec<dim> pressure_gradient_at(const cases::Context<dim>& ctx, Index i);
+
+/// <grad P>_i of the "symmetric" form at fluid particle i (reads field::Pressure).
+template <int dim>
+Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i);
 
 /// <grad P>_i of the "corrected" form at fluid particle i (reads field::Pressure).
 template <int dim>

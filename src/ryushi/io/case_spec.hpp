@@ -152,6 +152,7 @@ struct StaticSolidSpec {
 /// [mps_fluid]: settings of solver "mps_fluid" (fluid/mps_fluid_scheme.hpp, docs/case-format.md).
 struct MpsFluidSpec {
   std::string pressure_source = "number_density";  ///< "number_density" or "mixed"
+  std::string pressure_gradient = "minimum";  ///< "minimum" or "symmetric"
   Real relaxation = 0.05;          ///< gamma of the mixed source, [0, 1]
   Real source_relaxation = 0.2;    ///< factor on the number_density source, (0, 1]
   Real compressibility = 0;        ///< Pa^-1: alpha rho/dt^2 added to the PPE diagonal

@@ -1,7 +1,12 @@
-// The "corrected" pressure gradient and the particle shifting against exact answers.
+// The "corrected" and "symmetric" pressure gradients and the particle shifting against exact answers.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "unit/fluid/fluid_test_support.hpp"
+#include "unit/fluid/water_tank_case.hpp"
+#include "ryushi/core/error.hpp"
+#include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/free_surface.hpp"
 #include "ryushi/fluid/pressure_gradient.hpp"
 #include "ryushi/fluid/shifting.hpp"
@@ -26,6 +31,72 @@ TEST(PressureGradient, CorrectedFormIsExactForALinearPressureAtTheSurface) {
   EXPECT_NEAR(g.x(), 2000, 1e-8);
   EXPECT_NEAR(g.y(), -5000, 1e-8);
   EXPECT_GT((pressure_gradient_at<2>(ctx, top) - Vec<2>(2000, -5000)).norm(), 100);
+}
+
+TEST(PressureGradient, SymmetricFormIsExactForALinearPressureInsideTheLattice) {
+  auto ctx = test::lattice_context(12, 12, 0.01);
+  linear_pressure(ctx);
+  const Vec<2> g = symmetric_pressure_gradient_at<2>(ctx, 6 * 12 + 6);
+  EXPECT_NEAR(g.x(), 2000, 1e-8);
+  EXPECT_NEAR(g.y(), -5000, 1e-8);
+}
+
+TEST(PressureGradient, SymmetricFormSeesNoForceFromAUniformPressureNextToTheWall) {
+  // Bottom fluid row: the wall row l0 below has its own pressure, the dummy row 2 l0 below
+  // (within re = 2.1 l0) takes P_i. A uniform pressure then pushes nowhere; were the dummies
+  // left out, the missing half-moment would push the row down by 2 P d/n0 sum f.
+  auto ctx = test::lattice_context(12, 8, 0.01, 1, 2);
+  auto& p = ctx.particles.get<field::Pressure>();
+  const auto& kind = ctx.particles.get<field::ParticleKind>();
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) p[k] = has_pressure(kind[k]) ? 500 : 0;
+  const Index bottom = 3 * 12 + 6;  // rows: 2 dummy, 1 wall, then fluid
+  ASSERT_EQ(kind[bottom], Kind::fluid);
+  EXPECT_LT(symmetric_pressure_gradient_at<2>(ctx, bottom).norm(), 1e-9);
+  // the same particle on a free surface (top row, nothing above): pushed down by its own P
+  const Index top = 10 * 12 + 6;
+  EXPECT_LT(symmetric_pressure_gradient_at<2>(ctx, top).y(), -1000);
+}
+
+TEST(PressureGradient, SymmetricFormConservesMomentumBetweenFluidParticles) {
+  // Displaced lattice, arbitrary pressures: the pair forces cancel, sum_i <grad P>_i = 0.
+  auto ctx = test::lattice_context(9, 7, 0.01);
+  auto& x = ctx.particles.get<field::Position>();
+  auto& p = ctx.particles.get<field::Pressure>();
+  Real scale = 0;
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) {
+    x[k] += 0.002 * Vec<2>(std::sin(7.0 * k), std::cos(3.0 * k));
+    p[k] = 300 + 200 * std::sin(1.3 * k);
+  }
+  ctx.update_neighbors();
+  Vec<2> total = Vec<2>::Zero();
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) {
+    const Vec<2> g = symmetric_pressure_gradient_at<2>(ctx, k);
+    total += g;
+    scale += g.norm();
+  }
+  EXPECT_GT(scale, 1e4);
+  EXPECT_LT(total.norm(), 1e-12 * scale);
+  // the minimum form does not conserve it
+  Vec<2> total_minimum = Vec<2>::Zero();
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) total_minimum += pressure_gradient_at<2>(ctx, k);
+  EXPECT_GT(total_minimum.norm(), 1e-3 * scale);
+}
+
+TEST(PressureGradient, CaseKeyChoosesTheFormAndRejectsOthersByName) {
+  ryushi::test::WaterTank t;
+  t.tables = "[mps_fluid]\npressure_gradient = \"symmetric\"\n";
+  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "sym.toml", {})).pressure_gradient, "symmetric");
+  t.tables.clear();
+  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, "minimum");
+  t.tables = "[mps_fluid]\npressure_gradient = \"corrected\"\n";  // diagnostics only: not a case value
+  try {
+    io::parse_case(ryushi::test::water_tank_case(t), "bad.toml", {});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.toml"), std::string::npos) << what;
+    EXPECT_NE(what.find("pressure_gradient"), std::string::npos) << what;
+  }
 }
 
 TEST(Shifting, LatticeStaysSurfaceShiftsAlongAndDisplacedParticleReturns) {
