@@ -5,8 +5,9 @@
 //     keys: case (a case file, default cases/dam_break_2d/case.toml; 3D: bench/cases/
 //           dam_break_3d.toml), solver (cg_ic | cg_amg | ..., default the case's), tolerance,
 //           steps (timed, default 3), warmup (untimed steps first, default 3), threads,
-//           re_laplacian (l0), strong_threshold, aggressive_levels, drop_tolerance (BoomerAMG),
-//           reorder_interval, eigen_threads (threads of Eigen's own parallel loops), header
+//           re_laplacian (l0), strong_threshold, aggressive_levels, drop_tolerance,
+//           coarsening (hmis | pmis), interpolation_max, smoother (sgs | fb: forward down,
+//           backward up), setup_reuse (BoomerAMG, SolverParams::amg_*), reorder_interval, eigen_threads (threads of Eigen's own parallel loops), header
 //   columns: dim,particles,fluid,unknowns,solver,threads,steps,l0,init_s,neighbors_ms,
 //            explicit_ms,density_ms,assembly_ms,setup_ms,solve_ms,correction_ms,step_ms,
 //            iterations_mean,iterations_max,cpu_step_ms,peak_mib
@@ -102,6 +103,13 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   if (kv.count("strong_threshold")) params.solver.amg_strong_threshold = std::stod(get("strong_threshold", ""));
   if (kv.count("aggressive_levels")) params.solver.amg_aggressive_levels = std::stoi(get("aggressive_levels", ""));
   if (kv.count("drop_tolerance")) params.solver.amg_drop_tolerance = std::stod(get("drop_tolerance", ""));
+  if (kv.count("coarsening"))
+    params.solver.amg_coarsening = get("coarsening", "") == "pmis" ? linsolve::AmgCoarsening::pmis : linsolve::AmgCoarsening::hmis;
+  if (kv.count("interpolation_max")) params.solver.amg_interpolation_max = std::stoi(get("interpolation_max", ""));
+  if (kv.count("smoother"))
+    params.solver.amg_smoother = get("smoother", "") == "fb" ? linsolve::AmgSmoother::forward_backward_gauss_seidel
+                                                             : linsolve::AmgSmoother::symmetric_gauss_seidel;
+  if (kv.count("setup_reuse")) params.solver.amg_setup_reuse = std::stoi(get("setup_reuse", ""));
   if (kv.count("reorder_interval")) params.reorder_interval = std::stoi(get("reorder_interval", ""));
   fluid::MpsFluidScheme<dim> scheme(params);
   scheme.initialize(ctx);

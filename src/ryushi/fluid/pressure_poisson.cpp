@@ -106,18 +106,23 @@ void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidPara
   sys.particle_of.clear();
   sys.surface_count = 0;
   sys.isolated_count = 0;
+  const bool fixed_rows = keeps_every_pressure_row(params.solver);
   for (Index i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (sys.role[k] == PressureRole::surface) ++sys.surface_count;
     if (sys.role[k] == PressureRole::isolated) ++sys.isolated_count;
-    if (sys.role[k] != PressureRole::unknown) continue;
+    if (sys.role[k] == PressureRole::none || (!fixed_rows && sys.role[k] != PressureRole::unknown)) continue;
     sys.row[k] = static_cast<Index>(sys.particle_of.size());
     sys.particle_of.push_back(i);
   }
   const auto rows = static_cast<Index>(sys.particle_of.size());
   const Real c = 2 * Real(dim) / (ctx.laplacian.lattice.lambda0 * ctx.laplacian.lattice.n0);
   const Real diagonal_shift = params.compressibility * params.density / (dt * dt);
-  auto is_unknown = [&](Index j) { return j < n && sys.row[static_cast<std::size_t>(j)] >= 0; };
+  const Real full_diagonal = c * ctx.laplacian.lattice.n0 + diagonal_shift;
+  auto is_unknown = [&](Index j) { return j < n && sys.role[static_cast<std::size_t>(j)] == PressureRole::unknown; };
+  auto unknown_row = [&](Index r) {
+    return sys.role[static_cast<std::size_t>(sys.particle_of[static_cast<std::size_t>(r)])] == PressureRole::unknown;
+  };
 
   // Pass 1: row lengths (the diagonal plus the unknown neighbours); pass 2: entries in column
   // order (rows follow particle order and neighbour lists are sorted, so columns ascend).
@@ -125,7 +130,8 @@ void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidPara
   length.assign(static_cast<std::size_t>(rows), 0);
   parallel_for(rows, [&](Index r) {
     int count = 1;
-    for_each_pressure_neighbor<dim>(ctx, sys.particle_of[static_cast<std::size_t>(r)],
+    if (unknown_row(r))
+      for_each_pressure_neighbor<dim>(ctx, sys.particle_of[static_cast<std::size_t>(r)],
                                     [&](Index j, Real) { count += is_unknown(j) ? 1 : 0; });
     length[static_cast<std::size_t>(r)] = count;
   });
@@ -144,18 +150,22 @@ void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidPara
     int at = outer[r];
     int diag_at = -1;
     Real diag = diagonal_shift;
+    const bool unknown = unknown_row(r);
     for_each_pressure_neighbor<dim>(ctx, i, [&](Index j, Real w) {
-      if (diag_at < 0 && j > i) diag_at = at++;
+      if (diag_at < 0 && j > i && unknown) diag_at = at++;
       diag += c * w;
-      if (!is_unknown(j)) return;
+      if (!unknown || !is_unknown(j)) return;
       inner[at] = sys.row[static_cast<std::size_t>(j)];
       value[at] = -c * w;
       ++at;
     });
     if (diag_at < 0) diag_at = at++;
     inner[diag_at] = r;
-    value[diag_at] = diag;
-    sys.rhs[r] = b[static_cast<std::size_t>(i)];
+    // A Dirichlet row (fixed_rows only): d_i P_i = 0, d_i = c n0 + alpha rho/dt^2, the diagonal
+    // of a particle with a full neighbourhood: about what it will have if it becomes an unknown
+    // while an older AMG hierarchy (built with this row) is still in use.
+    value[diag_at] = unknown ? diag : full_diagonal;
+    sys.rhs[r] = unknown ? b[static_cast<std::size_t>(i)] : 0;
   });
 }
 
@@ -171,10 +181,24 @@ linsolve::SolveReport solve_pressure(cases::Context<dim>& ctx, const MpsFluidPar
   linsolve::Vector& solution = sys.solution;
   solution.resize(rows);
   if (rows > 0) {
-    for (Index r = 0; r < rows; ++r) solution[r] = p[static_cast<std::size_t>(sys.particle_of[static_cast<std::size_t>(r)])];
+    for (Index r = 0; r < rows; ++r) {
+      const auto k = static_cast<std::size_t>(sys.particle_of[static_cast<std::size_t>(r)]);
+      solution[r] = sys.role[k] == PressureRole::unknown ? p[k] : 0;
+    }
     const std::string system = fmt::format("{} at {} ({} unknowns)", params.solver.system_name, when, rows);
+    // The same rows (the same particles, by id, in the same order) as the last solve: the
+    // solver may keep its preconditioner (SolverParams::amg_setup_reuse).
+    const auto& id = ctx.particles.template get<field::Id>();
+    bool same_rows = sys.row_ids.size() == static_cast<std::size_t>(rows);
+    sys.row_ids.resize(static_cast<std::size_t>(rows));
+    for (std::size_t r = 0; r < sys.row_ids.size(); ++r) {
+      const std::int64_t row_id = id[static_cast<std::size_t>(sys.particle_of[r])];
+      same_rows = same_rows && sys.row_ids[r] == row_id;
+      sys.row_ids[r] = row_id;
+    }
     try {
-      solver.set_operator(sys.matrix);
+      if (same_rows) solver.update_operator(sys.matrix);
+      else solver.set_operator(sys.matrix);
       report = solver.solve(sys.rhs, solution);
     } catch (const SolverError& e) {
       throw SolverError(fmt::format("{}: {}", system, e.what()));
@@ -184,7 +208,7 @@ linsolve::SolveReport solve_pressure(cases::Context<dim>& ctx, const MpsFluidPar
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     const Index r = sys.row[k];
-    Real value = r >= 0 ? solution[r] : 0;
+    Real value = r >= 0 && sys.role[k] == PressureRole::unknown ? solution[r] : 0;
     if (params.clamp_negative_pressure && value < 0) value = 0;
     p[k] = value;
   });

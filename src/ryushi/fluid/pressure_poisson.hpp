@@ -15,6 +15,13 @@
 // Row i of the matrix: a_ii = sum_j c w_ij (+ alpha rho/dt^2), a_ij = -c w_ij for unknown j,
 // c = 2d/(lambda0 n0); Dirichlet neighbours add to a_ii only. Symmetric positive definite:
 // solved by cg_ic by default.
+//
+// With AMG hierarchy reuse (params.solver.amg_setup_reuse > 1: keeps_every_pressure_row) every
+// particle with a pressure has a row, so the size stays fixed while the free surface moves: a
+// surface or isolated particle's row is d_i P_i = 0 (d_i = c n0 + alpha rho/dt^2, the diagonal
+// of a full neighbourhood; no off-diagonals, nothing couples to it), which leaves the unknowns'
+// equations, and so the pressure, exactly those of the reduced system. solve_pressure then calls
+// LinearSolver::update_operator while the rows are the same particles (by field::Id).
 #include <vector>
 
 #include "ryushi/case/context.hpp"
@@ -40,11 +47,16 @@ struct PressureSystem {
   Index surface_count = 0;
   Index isolated_count = 0;
   linsolve::Vector solution;        ///< per row: the solved pressure (kept between steps)
+  std::vector<std::int64_t> row_ids;  ///< per row: the particle's field::Id at the last solve
   // Work buffers of the assembly, kept so a step allocates nothing once sizes settle.
   std::vector<std::uint8_t> reached;
   std::vector<Index> queue;
   std::vector<int> length;
 };
+
+/// True when the pressure system keeps a row for every particle with a pressure (Dirichlet
+/// rows included): when the solver may reuse its AMG hierarchy across steps.
+inline bool keeps_every_pressure_row(const linsolve::SolverParams& solver) { return solver.amg_setup_reuse > 1; }
 
 /// Assembles the system from field::NumberDensity (at the predicted positions) and the
 /// source b (one value per local particle). Uses ctx.neighbors at the current positions.

@@ -5,15 +5,13 @@
 #include "ryushi/core/error.hpp"
 
 #ifdef RYUSHI_HAVE_HYPRE
-#define OMPI_SKIP_MPICXX 1  // the C API of MPI only
-#define MPICH_SKIP_MPICXX 1
-#include <HYPRE.h>
-#include <HYPRE_parcsr_ls.h>
-#include <mpi.h>
-
+#include <algorithm>
 #include <chrono>
-#include <numeric>
+#include <cmath>
 #include <vector>
+
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/linsolve/hypre_parcsr.hpp"
 #endif
 
 namespace ryushi::linsolve {
@@ -88,51 +86,81 @@ class HypreAmgSolver final : public LinearSolver {
   std::string name() const override { return name_; }
 
   using LinearSolver::set_operator;
+  using LinearSolver::update_operator;
 
-  void set_operator(const SparseMatrix& A) override {
+  void set_operator(const SparseMatrix& A) override { build(A, false); }
+  void update_operator(const SparseMatrix& A) override { build(A, true); }
+
+  SolveReport solve(const Vector& b, Vector& x) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    SolveReport report = start_iterative_solve(a_, b, x, params_, name_, setup_seconds_);
+    hypre_detail::copy_to(b, b_);
+    int remaining = params_.max_iterations;
+    Vector x_new(b.size());
+    for (int pass = 0; pass < 5 && report.residual > params_.tolerance && remaining > 0; ++pass) {
+      hypre_detail::copy_to(x, x_);
+      krylov_.set_max_iter(krylov_solver_, remaining);
+      // hypre measures |r| / |b| of its own residual; ask for a little more than needed so the
+      // true residual usually passes on the first pass.
+      krylov_.set_tol(krylov_solver_, params_.tolerance * (pass == 0 ? 0.5 : 0.1));
+      krylov_.solve(krylov_solver_, krylov_matrix_, b_, x_);
+      HYPRE_ClearAllErrors();  // not converging sets an error flag; judged below
+      HYPRE_Int spent = 0;
+      krylov_.iterations(krylov_solver_, &spent);
+      report.iterations += spent;
+      remaining -= spent;
+      hypre_detail::copy_from(x_, x_new);
+      if (!all_finite(x_new)) break;  // breakdown: keep the last finite x
+      const Real previous = report.residual;
+      const Real residual = relative_residual(*a_, b, x_new);
+      if (!(residual < previous)) break;
+      x.swap(x_new);
+      report.residual = residual;
+      if (spent == 0) break;
+    }
+    report.converged = report.residual <= params_.tolerance;
+    report.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (first_iterations_ < 0) first_iterations_ = report.iterations;
+    last_iterations_ = report.iterations;
+    return report;
+  }
+
+ private:
+  /// set_operator (reuse = false) and update_operator (reuse allowed, see amg_setup_reuse).
+  void build(const SparseMatrix& A, bool may_reuse) {
     HypreRuntime::ensure();  // once per program (MPI_Init: about 0.5 s), not timed
     const auto t0 = std::chrono::steady_clock::now();
-    release();
+    a_ = nullptr;
     check_operator(A, params_.system_name, name_);
     if (symmetric_) check_symmetric(A);
     if (A.rows() % params_.block_size != 0)
       throw InputError(fmt::format("{}: {}: key 'block_size': {} unknowns are not whole blocks of {}",
                                    params_.system_name, name_, A.rows(), params_.block_size));
-    const auto n = static_cast<HYPRE_Int>(A.rows());
-    make_matrix(A, &ij_matrix_, &parcsr_);
-    if (params_.amg_drop_tolerance > 0) {
-      const SparseMatrix lumped = drop_small_couplings(A, params_.amg_drop_tolerance);
-      make_matrix(lumped, &ij_lumped_, &lumped_);
+    const auto n = static_cast<Index>(A.rows());
+    const bool reuse = may_reuse && hierarchy_still_good(n);
+    release_krylov();
+    if (!reuse) release();
+    krylov_matrix_ = hypre_detail::make_parcsr_view(A);  // no copy: only multiplied with
+    if (!reuse) {
+      // The V-cycle's matrix (its own copy, diagonal first): A with its small couplings
+      // dropped into the diagonal, or A.
+      amg_matrix_ = hypre_detail::make_parcsr(A, params_.amg_drop_tolerance);
+      b_ = hypre_detail::make_par_vector(n);
+      x_ = hypre_detail::make_par_vector(n);
+      create_amg();
+      HYPRE_BoomerAMGSetup(amg_, amg_matrix_, b_, x_);
+      operators_since_setup_ = 0;
+      first_iterations_ = -1;
     }
-    make_vector(n, &ij_b_, &b_);
-    make_vector(n, &ij_x_, &x_);
-
-    HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per preconditioner application
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, params_.amg_strong_threshold);
-    HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, params_.amg_aggressive_levels);
-    if (params_.block_size > 1) {
-      HYPRE_BoomerAMGSetNumFunctions(amg_, params_.block_size);
-      if (params_.amg_nodal) HYPRE_BoomerAMGSetNodal(amg_, 4);  // row-sum norm of the node block
-    }
+    ++operators_since_setup_;
     krylov_.create(MPI_COMM_SELF, &krylov_solver_);
     krylov_.set_tol(krylov_solver_, params_.tolerance);
     krylov_.set_max_iter(krylov_solver_, params_.max_iterations);
     if (&krylov_ == &gmres) HYPRE_ParCSRGMRESSetKDim(krylov_solver_, params_.gmres_restart);
     if (&krylov_ == &pcg) HYPRE_ParCSRPCGSetTwoNorm(krylov_solver_, 1);
-    if (lumped_) {  // the V-cycle on the sparsified matrix, the Krylov iteration on A
-      HYPRE_BoomerAMGSetup(amg_, lumped_, b_, x_);
-      krylov_.set_precond(krylov_solver_, lumped_v_cycle, setup_done, reinterpret_cast<HYPRE_Solver>(this));
-    } else {
-      krylov_.set_precond(krylov_solver_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg_);
-    }
-    krylov_.setup(krylov_solver_, parcsr_, b_, x_);
+    // The hierarchy is set up above (or kept); the Krylov method iterates on A.
+    krylov_.set_precond(krylov_solver_, v_cycle, setup_done, reinterpret_cast<HYPRE_Solver>(this));
+    krylov_.setup(krylov_solver_, krylov_matrix_, b_, x_);
     if (const HYPRE_Int err = HYPRE_GetError(); err != 0) {
       HYPRE_ClearAllErrors();
       release();
@@ -144,110 +172,113 @@ class HypreAmgSolver final : public LinearSolver {
     setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  SolveReport solve(const Vector& b, Vector& x) override {
-    const auto t0 = std::chrono::steady_clock::now();
-    SolveReport report = start_iterative_solve(a_, b, x, params_, name_, setup_seconds_);
-    set_vector(ij_b_, b);
-    int remaining = params_.max_iterations;
-    for (int pass = 0; pass < 5 && report.residual > params_.tolerance && remaining > 0; ++pass) {
-      set_vector(ij_x_, x);
-      krylov_.set_max_iter(krylov_solver_, remaining);
-      // hypre measures |r| / |b| of its own residual; ask for a little more than needed so the
-      // true residual usually passes on the first pass.
-      krylov_.set_tol(krylov_solver_, params_.tolerance * (pass == 0 ? 0.5 : 0.1));
-      krylov_.solve(krylov_solver_, parcsr_, b_, x_);
-      HYPRE_ClearAllErrors();  // not converging sets an error flag; judged below
-      HYPRE_Int spent = 0;
-      krylov_.iterations(krylov_solver_, &spent);
-      report.iterations += spent;
-      remaining -= spent;
-      Vector x_new(b.size());
-      get_vector(ij_x_, x_new);
-      if (!all_finite(x_new)) break;  // breakdown: keep the last finite x
-      const Real previous = report.residual;
-      const Real residual = relative_residual(*a_, b, x_new);
-      if (!(residual < previous)) break;
-      x = std::move(x_new);
-      report.residual = residual;
-      if (spent == 0) break;
-    }
-    report.converged = report.residual <= params_.tolerance;
-    report.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return report;
+  /// Whether the hierarchy of an older matrix may precondition the next one: reuse is on, the
+  /// size matches, it has served fewer than amg_setup_reuse operators, and the last solve took
+  /// at most 1.5x (and at most 2 more than) the iterations of the first solve after the set-up.
+  bool hierarchy_still_good(Index n) const {
+    if (params_.amg_setup_reuse <= 1 || !amg_ || hypre_detail::parcsr_rows(amg_matrix_) != n) return false;
+    if (operators_since_setup_ >= params_.amg_setup_reuse) return false;
+    if (first_iterations_ >= 0 && last_iterations_ > std::max(1.5 * first_iterations_, first_iterations_ + 2.0))
+      return false;
+    return true;
   }
 
- private:
+  void create_amg() {
+    HYPRE_BoomerAMGCreate(&amg_);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+    HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per preconditioner application
+    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+    HYPRE_BoomerAMGSetCoarsenType(amg_, params_.amg_coarsening == AmgCoarsening::pmis ? 8 : 10);  // PMIS / HMIS
+    HYPRE_BoomerAMGSetInterpType(amg_, 6);  // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, params_.amg_interpolation_max);
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, params_.amg_strong_threshold);
+    if (params_.amg_smoother == AmgSmoother::symmetric_gauss_seidel) {
+      HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
+    } else {  // forward sweep down, backward sweep up: the V-cycle stays symmetric
+      HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // (coarsest level)
+      HYPRE_BoomerAMGSetCycleRelaxType(amg_, 3, 1);
+      HYPRE_BoomerAMGSetCycleRelaxType(amg_, 4, 2);
+    }
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, params_.amg_aggressive_levels);
+    if (params_.block_size > 1) {
+      HYPRE_BoomerAMGSetNumFunctions(amg_, params_.block_size);
+      if (params_.amg_nodal) HYPRE_BoomerAMGSetNodal(amg_, 4);  // row-sum norm of the node block
+    }
+  }
+
+  /// max |a_ij - a_ji| against max |a_ij|, in one parallel pass without a transposed copy:
+  /// each entry above the diagonal is compared with its mirror, found by bisection in row j
+  /// (columns ascend in a compressed Eigen matrix), or with 0 if it has none; as many non-zero
+  /// entries below the diagonal as non-zero mirrors found then means every one has its mirror.
   void check_symmetric(const SparseMatrix& A) const {
-    const Real scale = A.coeffs().abs().maxCoeff();
-    const Real asym = max_asymmetry(A);
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const Real* value = A.valuePtr();
+    const auto n = static_cast<Index>(A.rows());
+    std::vector<Real> row_max(static_cast<std::size_t>(n)), row_asym(static_cast<std::size_t>(n));
+    std::vector<long> row_balance(static_cast<std::size_t>(n));  // mirrors found minus entries below
+    parallel_for(n, [&](Index i) {
+      Real m = 0, asym = 0;
+      long balance = 0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) {
+        const int j = inner[k];
+        m = std::max(m, std::abs(value[k]));
+        if (j < i) {
+          balance -= value[k] != 0 ? 1 : 0;
+          continue;
+        }
+        if (j == i) continue;
+        const int* end = inner + outer[j + 1];
+        const int* at = std::lower_bound(inner + outer[j], end, static_cast<int>(i));
+        const Real a_ji = at != end && *at == i ? value[at - inner] : 0;
+        balance += a_ji != 0 ? 1 : 0;
+        asym = std::max(asym, std::abs(value[k] - a_ji));
+      }
+      const auto r = static_cast<std::size_t>(i);
+      row_max[r] = m;
+      row_asym[r] = asym;
+      row_balance[r] = balance;
+    });
+    const Real scale = n > 0 ? *std::max_element(row_max.begin(), row_max.end()) : 0;
+    Real asym = n > 0 ? *std::max_element(row_asym.begin(), row_asym.end()) : 0;
+    long balance = 0;
+    for (const long b : row_balance) balance += b;
+    if (balance != 0) asym = std::max(asym, scale);  // an entry below the diagonal without a mirror
     if (asym > 1e-12 * scale)
       throw SolverError(fmt::format("{}: {} needs a symmetric matrix, but max |a_ij - a_ji| = {} (max |a_ij| = {}); "
                                     "use gmres_amg or bicgstab_amg",
                                     params_.system_name, name_, format_sci(asym), format_sci(scale)));
   }
 
-  // The preconditioner callbacks of the sparsified path: the Krylov solver hands its own
-  // matrix (A), the V-cycle runs on lumped_; `self` is this solver.
+  // The preconditioner callbacks: the Krylov solver hands its own matrix (A), the V-cycle runs
+  // on the hierarchy's (amg_matrix_: A's sparsified copy, or an older matrix when reused);
+  // `self` is this solver. The set-up is done in build().
   static HYPRE_Int setup_done(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
-  static HYPRE_Int lumped_v_cycle(HYPRE_Solver self, HYPRE_ParCSRMatrix, HYPRE_ParVector b, HYPRE_ParVector x) {
+  static HYPRE_Int v_cycle(HYPRE_Solver self, HYPRE_ParCSRMatrix, HYPRE_ParVector b, HYPRE_ParVector x) {
     const auto* solver = reinterpret_cast<const HypreAmgSolver*>(self);
-    return HYPRE_BoomerAMGSolve(solver->amg_, solver->lumped_, b, x);
+    return HYPRE_BoomerAMGSolve(solver->amg_, solver->amg_matrix_, b, x);
   }
 
-  static void make_matrix(const SparseMatrix& A, HYPRE_IJMatrix* ij, HYPRE_ParCSRMatrix* par) {
-    const auto n = static_cast<HYPRE_Int>(A.rows());
-    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, ij);
-    HYPRE_IJMatrixSetObjectType(*ij, HYPRE_PARCSR);
-    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(n)), rows(static_cast<std::size_t>(n));
-    for (HYPRE_Int i = 0; i < n; ++i) sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
-    std::iota(rows.begin(), rows.end(), 0);
-    HYPRE_IJMatrixSetRowSizes(*ij, sizes.data());
-    HYPRE_IJMatrixInitialize(*ij);
-    static_assert(sizeof(HYPRE_BigInt) == sizeof(int) && sizeof(HYPRE_Real) == sizeof(Real),
-                  "hypre built with 64-bit indices or another precision: copy the CSR arrays");
-    HYPRE_IJMatrixSetValues(*ij, n, sizes.data(), rows.data(), A.innerIndexPtr(), A.valuePtr());
-    HYPRE_IJMatrixAssemble(*ij);
-    HYPRE_IJMatrixGetObject(*ij, reinterpret_cast<void**>(par));
-  }
-
-  static void make_vector(HYPRE_Int n, HYPRE_IJVector* ij, HYPRE_ParVector* par) {
-    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, ij);
-    HYPRE_IJVectorSetObjectType(*ij, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(*ij);
-    HYPRE_IJVectorAssemble(*ij);
-    HYPRE_IJVectorGetObject(*ij, reinterpret_cast<void**>(par));
-  }
-
-  void set_vector(HYPRE_IJVector ij, const Vector& v) const {
-    const auto n = static_cast<HYPRE_Int>(v.size());
-    std::vector<HYPRE_BigInt> idx(static_cast<std::size_t>(n));
-    std::iota(idx.begin(), idx.end(), 0);
-    HYPRE_IJVectorInitialize(ij);
-    HYPRE_IJVectorSetValues(ij, n, idx.data(), v.data());
-    HYPRE_IJVectorAssemble(ij);
-  }
-
-  void get_vector(HYPRE_IJVector ij, Vector& v) const {
-    const auto n = static_cast<HYPRE_Int>(v.size());
-    std::vector<HYPRE_BigInt> idx(static_cast<std::size_t>(n));
-    std::iota(idx.begin(), idx.end(), 0);
-    HYPRE_IJVectorGetValues(ij, n, idx.data(), v.data());
+  /// The Krylov solver and its view of A (kept: the hierarchy, its matrix, the vectors).
+  void release_krylov() {
+    if (!HypreRuntime::alive()) return;
+    if (krylov_solver_) krylov_.destroy(krylov_solver_);
+    if (krylov_matrix_) hypre_detail::destroy_parcsr_view(krylov_matrix_);
+    krylov_solver_ = nullptr;
+    krylov_matrix_ = nullptr;
   }
 
   void release() {
     a_ = nullptr;
     if (!HypreRuntime::alive()) return;
-    if (krylov_solver_) krylov_.destroy(krylov_solver_);
+    release_krylov();
     if (amg_) HYPRE_BoomerAMGDestroy(amg_);
-    if (ij_matrix_) HYPRE_IJMatrixDestroy(ij_matrix_);
-    if (ij_lumped_) HYPRE_IJMatrixDestroy(ij_lumped_);
-    ij_lumped_ = nullptr;
-    lumped_ = nullptr;
-    if (ij_b_) HYPRE_IJVectorDestroy(ij_b_);
-    if (ij_x_) HYPRE_IJVectorDestroy(ij_x_);
-    krylov_solver_ = amg_ = nullptr;
-    ij_matrix_ = nullptr;
-    ij_b_ = ij_x_ = nullptr;
+    if (amg_matrix_) HYPRE_ParCSRMatrixDestroy(amg_matrix_);
+    if (b_) HYPRE_ParVectorDestroy(b_);
+    if (x_) HYPRE_ParVectorDestroy(x_);
+    amg_ = nullptr;
+    amg_matrix_ = nullptr;
+    b_ = x_ = nullptr;
   }
 
   std::string name_;
@@ -256,13 +287,13 @@ class HypreAmgSolver final : public LinearSolver {
   bool symmetric_;
   const SparseMatrix* a_ = nullptr;
   double setup_seconds_ = 0;
-  HYPRE_IJMatrix ij_matrix_ = nullptr;
-  HYPRE_ParCSRMatrix parcsr_ = nullptr;
-  HYPRE_IJMatrix ij_lumped_ = nullptr;  ///< the sparsified matrix of the V-cycle (amg_drop_tolerance > 0)
-  HYPRE_ParCSRMatrix lumped_ = nullptr;
-  HYPRE_IJVector ij_b_ = nullptr, ij_x_ = nullptr;
+  HYPRE_ParCSRMatrix krylov_matrix_ = nullptr;  ///< A (a view of its arrays), the Krylov iteration's
+  HYPRE_ParCSRMatrix amg_matrix_ = nullptr;     ///< the hierarchy's matrix (a copy)
   HYPRE_ParVector b_ = nullptr, x_ = nullptr;
   HYPRE_Solver amg_ = nullptr, krylov_solver_ = nullptr;
+  int operators_since_setup_ = 0;  ///< operators the current hierarchy has served
+  int first_iterations_ = -1;      ///< iterations of the first solve after the set-up
+  int last_iterations_ = 0;
 };
 
 }  // namespace

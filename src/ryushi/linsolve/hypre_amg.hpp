@@ -1,13 +1,16 @@
 #pragma once
 // Krylov methods preconditioned by algebraic multigrid: hypre's BoomerAMG (one V-cycle per
-// application) inside hypre's own Krylov solvers, through the IJ interface.
+// application) inside hypre's own Krylov solvers, on ParCSR matrices built straight from our
+// CSR (hypre_parcsr.hpp: the Krylov method multiplies with a view of A's arrays, no copy; the
+// V-cycle gets one copy with the diagonal first, sparsified in the same pass).
 //
 //   gmres_amg      restarted GMRES (gmres_restart) + BoomerAMG     non-symmetric
 //   bicgstab_amg   BiCGSTAB + BoomerAMG                            non-symmetric
 //   cg_amg         preconditioned CG + BoomerAMG (symmetric V-cycle)   symmetric positive definite
 //
 // AMG: HMIS coarsening, extended+i interpolation (at most 4 entries per row), hybrid symmetric
-// Gauss-Seidel smoothing, SolverParams::amg_strong_threshold, amg_aggressive_levels. With
+// Gauss-Seidel smoothing (SolverParams::amg_coarsening, amg_interpolation_max, amg_smoother
+// change them), SolverParams::amg_strong_threshold, amg_aggressive_levels. With
 // block_size > 1 (unknowns interleaved per node, row = node * block_size + component) the
 // systems approach: each component coarsened on its own couplings (num_functions), or with
 // amg_nodal the nodes coarsened as one. The V-cycle runs on A with its small couplings dropped
@@ -20,6 +23,10 @@
 // without OpenMP on Debian, so the AMG runs on one thread. Residual check and restarts as in
 // iterative_solver.hpp: the true residual is computed after hypre stops, and the solve is
 // resumed from x while it is above the tolerance and falling (at most 5 passes).
+// Hierarchy reuse: update_operator(A) with SolverParams::amg_setup_reuse = k > 1 keeps the
+// hierarchy of an older matrix of the same size for up to k operators (rebuilt sooner once a
+// solve needs more than 1.5x, and more than 2 above, the iterations of the first solve after
+// the set-up); set_operator always rebuilds. cg_amg checks A's symmetry in one parallel pass.
 // Optional: built when CMake finds hypre (Debian libhypre-dev; RYUSHI_HAVE_HYPRE); otherwise
 // the factories throw InputError saying so.
 #include <memory>

@@ -89,6 +89,9 @@ void check_params(const SolverParams& p) {
     bad("amg_aggressive_levels", fmt::format("must be >= 0, got {}", p.amg_aggressive_levels));
   if (!(p.amg_drop_tolerance >= 0 && p.amg_drop_tolerance < 1))
     bad("amg_drop_tolerance", fmt::format("must be in [0, 1), got {}", p.amg_drop_tolerance));
+  if (p.amg_interpolation_max < 1)
+    bad("amg_interpolation_max", fmt::format("must be >= 1, got {}", p.amg_interpolation_max));
+  if (p.amg_setup_reuse < 1) bad("amg_setup_reuse", fmt::format("must be >= 1, got {}", p.amg_setup_reuse));
 }
 
 }  // namespace ryushi::linsolve

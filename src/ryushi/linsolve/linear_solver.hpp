@@ -37,6 +37,11 @@ struct SolveReport {
   std::string solver;
 };
 
+/// BoomerAMG coarsening (SolverParams::amg_coarsening).
+enum class AmgCoarsening { hmis, pmis };
+/// BoomerAMG smoother (SolverParams::amg_smoother).
+enum class AmgSmoother { symmetric_gauss_seidel, forward_backward_gauss_seidel };
+
 /// Choice and settings of a linear solver (from the case file; checked by the backends).
 struct SolverParams {
   std::string type = "sparse_lu";             ///< backend name, see builtin_solver_names()
@@ -72,6 +77,19 @@ struct SolverParams {
   /// of the row's largest: at 1e5-1e6 particles its V-cycle costs half, iterations +10-15 %
   /// (bench/solid_scaling.sh). Poisson-type matrices (the MPS pressure) have none to drop.
   Real amg_drop_tolerance = 0.01;
+  /// BoomerAMG: coarsening (HMIS, or PMIS: sparser, cheaper coarse levels), the most entries
+  /// per row of interpolation (>= 1; fewer: sparser coarse operators), and the smoother:
+  /// hybrid symmetric Gauss-Seidel on the way down and up (4 sweeps over a level per V-cycle),
+  /// or a forward sweep down and a backward sweep up (2 sweeps; the V-cycle is still symmetric).
+  AmgCoarsening amg_coarsening = AmgCoarsening::hmis;
+  int amg_interpolation_max = 4;
+  AmgSmoother amg_smoother = AmgSmoother::symmetric_gauss_seidel;
+  /// BoomerAMG hierarchy reuse through LinearSolver::update_operator: a hierarchy serves up to
+  /// amg_setup_reuse operators of the same size (the Krylov method always iterates on the new
+  /// A: the old V-cycle is just a fixed SPD preconditioner, so the solution is the new A's),
+  /// and is rebuilt earlier once a solve takes more than 1.5x (and more than 2 above) the
+  /// iterations of the first solve after the set-up. 1: rebuilt every time (>= 1).
+  int amg_setup_reuse = 1;
 };
 
 class LinearSolver {
@@ -86,6 +104,13 @@ class LinearSolver {
   /// Solve A x = b for x (resized to A's size). Throws SolverError if no operator is set,
   /// b has the wrong size, or (direct backends) A turns out numerically singular.
   virtual SolveReport solve(const Vector& b, Vector& x) = 0;
+  /// set_operator for the next matrix of a sequence (the next time step): A has the same
+  /// unknowns in the same order as the last operator, changed a little. A backend may keep a
+  /// preconditioner built from an older matrix (the AMG backends with
+  /// SolverParams::amg_setup_reuse > 1); the solution and the residual are still A's. Default:
+  /// set_operator(A).
+  virtual void update_operator(const SparseMatrix& A) { set_operator(A); }
+  void update_operator(const SparseMatrix&& A) = delete;
   virtual std::string name() const = 0;
 };
 

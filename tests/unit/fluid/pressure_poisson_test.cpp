@@ -5,6 +5,7 @@
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/pressure_source.hpp"
 #include "ryushi/kernels/weight.hpp"
+#include "ryushi/linsolve/hypre_amg.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
 #include "ryushi/operators/number_density.hpp"
 
@@ -171,6 +172,104 @@ TEST(PressurePoisson, ReassemblyIntoAUsedSystemEqualsAFreshOne) {
   EXPECT_EQ(linsolve::SparseMatrix(reused.matrix - fresh.matrix).norm(), 0.0);
   EXPECT_EQ((reused.rhs - fresh.rhs).norm(), 0.0);
   for (std::size_t k = 0; k < fresh.role.size(); ++k) EXPECT_EQ(reused.role[k], fresh.role[k]) << "particle " << k;
+}
+
+/// The pressure of solve_pressure with `params` (fresh system and solver).
+std::vector<Real> solved_pressure(cases::Context<2>& ctx, const MpsFluidParams<2>& params, const std::vector<Real>& b,
+                                  PressureSystem* out = nullptr) {
+  auto sys = assemble_pressure_system<2>(ctx, params, 1e-3, b);
+  auto solver = linsolve::make_linear_solver(params.solver);
+  EXPECT_TRUE(solve_pressure<2>(ctx, params, sys, *solver, "test").converged);
+  if (out) *out = sys;
+  const auto& p = ctx.particles.get<field::Pressure>();
+  return {p.begin(), p.end()};
+}
+
+TEST(PressurePoisson, EveryPressureRowKeptGivesTheSamePressure) {
+  // With AMG reuse the system keeps a row per particle with a pressure (surface rows d P = 0):
+  // the pressure must be that of the reduced system, solved exactly (sparse LU), to 1e-10.
+  auto ctx = test::lattice_context(14, 12, 0.01, 2, 2);
+  number_density(ctx);
+  auto params = test::water();
+  params.clamp_negative_pressure = false;
+  params.solver.type = "sparse_lu";
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = 1.0 + static_cast<Real>(i % 7);
+  PressureSystem reduced, fixed;
+  const auto p_reduced = solved_pressure(ctx, params, b, &reduced);
+  auto with_rows = params;
+  with_rows.solver.amg_setup_reuse = 3;
+  ASSERT_TRUE(keeps_every_pressure_row(with_rows.solver));
+  const auto p_fixed = solved_pressure(ctx, with_rows, b, &fixed);
+  ASSERT_GT(reduced.surface_count, 0);
+  EXPECT_EQ(fixed.surface_count, reduced.surface_count);
+  const auto& kind = ctx.particles.get<field::ParticleKind>();
+  std::size_t with_pressure = 0;
+  for (const Kind k : kind) with_pressure += has_pressure(k) ? 1 : 0;
+  EXPECT_EQ(fixed.particle_of.size(), with_pressure);
+  EXPECT_EQ(fixed.particle_of.size(), reduced.particle_of.size() + static_cast<std::size_t>(reduced.surface_count));
+  EXPECT_EQ(linsolve::max_asymmetry(fixed.matrix), 0.0);
+  Real scale = 0;
+  for (const Real v : p_reduced) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 0);
+  for (std::size_t i = 0; i < p_reduced.size(); ++i) {
+    EXPECT_NEAR(p_fixed[i], p_reduced[i], 1e-10 * scale) << "particle " << i;
+    if (fixed.role[i] != PressureRole::unknown) {
+      EXPECT_EQ(p_fixed[i], 0.0) << "particle " << i;
+    }
+  }
+}
+
+TEST(PressurePoisson, ReusedAmgHierarchyGivesEachStepsOwnPressure) {
+  // cg_amg keeping its hierarchy over steps: after the particles move and the source changes,
+  // the pressure must be the new system's (sparse LU on it), not the last step's.
+  if (!linsolve::hypre_available()) GTEST_SKIP() << "built without hypre";
+  auto ctx = test::lattice_context(20, 16, 0.01, 2, 2);
+  number_density(ctx);
+  auto params = test::water();
+  params.clamp_negative_pressure = false;
+  params.solver.type = "cg_amg";
+  params.solver.tolerance = 1e-12;
+  params.solver.warm_start = true;
+  params.solver.amg_setup_reuse = 10;
+  auto exact = params;
+  exact.solver.type = "sparse_lu";
+  std::vector<Real> b(ctx.particles.local_count(), 0.0);
+  for (std::size_t i = 0; i < b.size(); ++i) b[i] = 1.0 + static_cast<Real>(i % 7);
+  PressureSystem sys;
+  auto solver = linsolve::make_linear_solver(params.solver);
+  auto& x = ctx.particles.get<field::Position>();
+  const auto& kind = ctx.particles.get<field::ParticleKind>();
+  std::vector<Real> previous;
+  for (int step = 0; step < 3; ++step) {
+    if (step > 0) {  // move the fluid a little, another source
+      for (Index i = 0; i < ctx.particles.local_count(); ++i)
+        if (kind[i] == Kind::fluid) x[i] += Vec<2>(0.0004 * std::sin(3.0 * i + step), 0.0003 * std::cos(5.0 * i));
+      ctx.update_neighbors();
+      number_density(ctx);
+      for (std::size_t i = 0; i < b.size(); ++i) b[i] = (step + 1.0) * std::sin(0.7 * static_cast<Real>(i) + step);
+    }
+    assemble_pressure_system<2>(ctx, params, 1e-3, b, sys);
+    ASSERT_TRUE(solve_pressure<2>(ctx, params, sys, *solver, "test").converged);
+    const auto& p = ctx.particles.get<field::Pressure>();
+    const std::vector<Real> p_amg(p.begin(), p.end());
+    auto lu = linsolve::make_linear_solver(exact.solver);  // this step's system, solved exactly
+    lu->set_operator(sys.matrix);
+    linsolve::Vector rows;
+    lu->solve(sys.rhs, rows);
+    std::vector<Real> p_lu(p_amg.size(), 0.0);
+    for (std::size_t r = 0; r < sys.particle_of.size(); ++r) p_lu[sys.particle_of[r]] = rows[static_cast<Eigen::Index>(r)];
+    Real scale = 0, change = 0;
+    for (std::size_t i = 0; i < p_lu.size(); ++i) scale = std::max(scale, std::abs(p_lu[i]));
+    for (std::size_t i = 0; i < p_lu.size(); ++i) {
+      EXPECT_NEAR(p_amg[i], p_lu[i], 1e-8 * scale) << "step " << step << ", particle " << i;
+      if (!previous.empty()) change = std::max(change, std::abs(previous[i] - p_lu[i]));
+    }
+    if (!previous.empty()) {
+      EXPECT_GT(change, 0.1 * scale) << "step " << step << ": the test cannot see a stale answer";
+    }
+    previous = p_amg;
+  }
 }
 
 }  // namespace
