@@ -31,6 +31,8 @@ for n in 1000 10000 30000; do cases+=("3 $n umfpack 0" "3 $n bicgstab_ilut 1"); 
 # 3D AMG: at re = 2.1 l0 with traction rows BoomerAMG makes no progress (residual ~1 after 1e4
 # iterations, also at 1e3 particles; re = 2.5 the same); at re = 3.0 it converges. So the 3D
 # AMG series runs at re = 3.0 (more non-zeros per row: not comparable with the re = 2.1 rows).
+# Why (bench/solid_3d_amg.md): the traction rows make the symmetric part of K indefinite and
+# the V-cycle divergent (one cycle amplifies some errors by 1e8-1e13).
 for n in 1000 10000 50000; do cases+=("3 $n gmres_amg 1 re=3.0 strong_threshold=0.25"); done
 [ "$mode" = quick ] || cases+=("3 200000 gmres_amg 1 re=3.0 strong_threshold=0.25")
 

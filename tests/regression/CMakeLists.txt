@@ -4,7 +4,8 @@
 # start of the collapse), one thread (on a loaded 2-core machine OpenMP's spinning barriers
 # make 2 threads 10x slower; also under ASan).
 set(regression_args_dam_break_2d --set simulation.end_time=0.03 --threads 1)
-set(regression_args_sloshing_2d --set simulation.end_time=0.02 --threads 1)
+# sloshing_2d: 20 ms after a settled start of 20 steps (the case's 1000 take ~10 s; under ASan minutes).
+set(regression_args_sloshing_2d --set simulation.end_time=0.02 --set mps_fluid.settle_steps=20 --threads 1)
 file(GLOB case_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/cases/*)
 foreach(dir ${case_dirs})
   if(EXISTS ${dir}/case.toml)
