@@ -10,18 +10,13 @@
 #include "error_bounds.hpp"
 #include "ryushi/linsolve/model_problems.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
+#include "unit/linsolve/solver_test_params.hpp"
 #include "ryushi/linsolve/umfpack.hpp"
 
 namespace ryushi::linsolve {
 namespace {
 
-SolverParams params_for(const std::string& type) {
-  SolverParams p;
-  p.type = type;
-  p.tolerance = 1e-10;
-  p.system_name = "test system";
-  return p;
-}
+using test::params_for;
 
 /// x* = a smooth field x (1 - x) e^y sin(3 y) on the n x n interior grid of the unit square.
 Vector smooth_field(int n) {

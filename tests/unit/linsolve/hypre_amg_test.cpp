@@ -10,17 +10,12 @@
 #include "ryushi/linsolve/hypre_amg.hpp"
 #include "ryushi/linsolve/model_problems.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
+#include "unit/linsolve/solver_test_params.hpp"
 
 namespace ryushi::linsolve {
 namespace {
 
-SolverParams params_for(const std::string& type, Real tolerance = 1e-10) {
-  SolverParams p;
-  p.type = type;
-  p.tolerance = tolerance;
-  p.system_name = "test system";
-  return p;
-}
+using test::params_for;
 
 Vector pseudo_random(Eigen::Index n) {
   Vector x(n);
