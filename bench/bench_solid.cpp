@@ -28,6 +28,7 @@
 #include "ryushi/kernels/lattice_constants.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/solid_solve.hpp"
+#include "cantilever_lattice.hpp"
 #include "process_usage.hpp"
 
 namespace {
@@ -47,16 +48,7 @@ int run(long particles, const linsolve::SolverParams& params, bool eliminate, st
   // depth (and width) d, length 4 d: particles = 4 d^dim (+ the clamp columns).
   const int d = std::max(3, static_cast<int>(std::lround(std::pow(particles / 4.0, 1.0 / dim))));
   const int nx = 4 * d, clamp = 3;
-  std::vector<Vec<dim>> x;
-  for (int k = 0; k < (dim == 3 ? d : 1); ++k)
-    for (int j = 0; j < d; ++j)
-      for (int i = -clamp; i < nx; ++i) {
-        Vec<dim> p;
-        p[0] = i;
-        p[1] = j;
-        if constexpr (dim == 3) p[2] = k;
-        x.push_back(p);
-      }
+  const auto x = bench::cantilever_lattice<dim>(d, clamp);
   const auto n = x.size();
   auto t0 = std::chrono::steady_clock::now();
   const auto bonds = neighbors::BondList<dim>::from_positions(x, re);

@@ -30,6 +30,7 @@
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/solid_elimination.hpp"
 #include "ryushi/structure/solid_system.hpp"
+#include "../cantilever_lattice.hpp"
 
 using namespace ryushi;
 using SpMat = structure::SparseMatrix;
@@ -228,10 +229,8 @@ void run_amg(const SpMat& A, const Vector& b, const AmgCfg& c) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Vector x = get_vector(hx, n);
   const double res = (b - A * x).norm() / b.norm();
-  int levels = 0;
-  (void)levels;
-  fmt::print("  {:<48} its {:5d} res {:9.2e} (hypre {:9.2e}) rho {:6.3f} levels {} {:.2f}s\n", c.label, its, res,
-             res_h, its > 0 ? std::pow(res, 1.0 / its) : 0.0, levels, secs);
+  fmt::print("  {:<48} its {:5d} res {:9.2e} (hypre {:9.2e}) rho {:6.3f} {:.2f}s\n", c.label, its, res,
+             res_h, its > 0 ? std::pow(res, 1.0 / its) : 0.0, secs);
   std::fflush(stdout);
   HYPRE_BoomerAMGDestroy(amg);
   HYPRE_IJMatrixDestroy(hA.ij);
@@ -359,16 +358,7 @@ template <int dim>
 int run(int d, double re, bool traction, const std::vector<std::string>& flags) {
   auto has = [&](const char* s) { return std::find(flags.begin(), flags.end(), s) != flags.end(); };
   const int nx = 4 * d, clamp = 3;
-  std::vector<Vec<dim>> x;
-  for (int k = 0; k < (dim == 3 ? d : 1); ++k)
-    for (int j = 0; j < d; ++j)
-      for (int i = -clamp; i < nx; ++i) {
-        Vec<dim> p;
-        p[0] = i;
-        p[1] = j;
-        if constexpr (dim == 3) p[2] = k;
-        x.push_back(p);
-      }
+  const auto x = bench::cantilever_lattice<dim>(d, clamp);
   const auto n = x.size();
   const auto bonds = neighbors::BondList<dim>::from_positions(x, re);
   const auto c = structure::elastic_constants<dim>(2e5, 0.3, false);

@@ -10,19 +10,6 @@
 namespace ryushi::fluid {
 
 template <int dim>
-Real minimum_pressure_at(const cases::Context<dim>& ctx, Index i) {
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
-  const auto& p = ctx.particles.template get<field::Pressure>();
-  Real p_min = p[static_cast<std::size_t>(i)];
-  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
-                                             [&](Index j, const Vec<dim>&, Real, Real) {
-                                               const auto l = static_cast<std::size_t>(j);
-                                               if (has_pressure(kind[l])) p_min = std::min(p_min, p[l]);
-                                             });
-  return p_min;
-}
-
-template <int dim>
 Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i, Real pi) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& p = ctx.particles.template get<field::Pressure>();
@@ -47,49 +34,52 @@ Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i)
   return corrected_pressure_gradient_at<dim>(ctx, i, ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)]);
 }
 
+/// The sums over i's neighbours at re_gradient that both pair forms are made of, in one pass:
+/// f_ij = (x_j - x_i)/r^2 w; over fluid and wall j: sum P_j f_ij, sum f_ij and the smallest P
+/// (with P_i); over dummy j: sum f_ij.
 template <int dim>
-Vec<dim> pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
-  // One pass: sum (P_j - P^_i) f_ij = sum P_j f_ij - P^_i sum f_ij, f_ij = (x_j - x_i)/r^2 w,
-  // with P^_i the running minimum (round-off ~1e-16 of sum |P_j f_ij|).
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
-  const auto& p = ctx.particles.template get<field::Pressure>();
-  Real p_min = p[static_cast<std::size_t>(i)];
+struct PressureSums {
   Vec<dim> weighted = Vec<dim>::Zero();
   Vec<dim> moment = Vec<dim>::Zero();
-  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
-                                             [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
-                                               const auto l = static_cast<std::size_t>(j);
-                                               if (!has_pressure(kind[l])) return;
-                                               const Vec<dim> f = (w / r2) * dx;
-                                               weighted += p[l] * f;
-                                               moment += f;
-                                               p_min = std::min(p_min, p[l]);
-                                             });
-  return (Real(dim) / ctx.gradient.lattice.n0) * (weighted - p_min * moment);
-}
+  Vec<dim> dummy_moment = Vec<dim>::Zero();
+  Real p_min = 0;
+};
 
 template <int dim>
-Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
-  // sum (P_i + P_j) f_ij over fluid and wall j; a dummy j (no pressure of its own) takes P_i,
-  // so that a particle next to the wall sees the zeroth moment of a full neighbourhood.
+PressureSums<dim> pressure_sums_at(const cases::Context<dim>& ctx, Index i) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& p = ctx.particles.template get<field::Pressure>();
-  const Real pi = p[static_cast<std::size_t>(i)];
-  Vec<dim> weighted = Vec<dim>::Zero();
-  Vec<dim> moment = Vec<dim>::Zero();
+  PressureSums<dim> s;
+  s.p_min = p[static_cast<std::size_t>(i)];
   operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
                                                const auto l = static_cast<std::size_t>(j);
                                                const Vec<dim> f = (w / r2) * dx;
                                                if (has_pressure(kind[l])) {
-                                                 weighted += p[l] * f;
-                                                 moment += f;
+                                                 s.weighted += p[l] * f;
+                                                 s.moment += f;
+                                                 s.p_min = std::min(s.p_min, p[l]);
                                                } else if (kind[l] == Kind::dummy) {
-                                                 weighted += pi * f;
-                                                 moment += f;
+                                                 s.dummy_moment += f;
                                                }
                                              });
-  return (Real(dim) / ctx.gradient.lattice.n0) * (weighted + pi * moment);
+  return s;
+}
+
+template <int dim>
+Vec<dim> pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
+  // sum (P_j - P^_i) f_ij = sum P_j f_ij - P^_i sum f_ij (round-off ~1e-16 of sum |P_j f_ij|).
+  const auto s = pressure_sums_at<dim>(ctx, i);
+  return (Real(dim) / ctx.gradient.lattice.n0) * (s.weighted - s.p_min * s.moment);
+}
+
+template <int dim>
+Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
+  // sum (P_i + P_j) f_ij over fluid and wall j, plus 2 P_i f_ij over dummy j (which take P_i,
+  // so that a particle next to the wall sees the zeroth moment of a full neighbourhood).
+  const auto s = pressure_sums_at<dim>(ctx, i);
+  const Real pi = ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)];
+  return (Real(dim) / ctx.gradient.lattice.n0) * (s.weighted + pi * (s.moment + 2 * s.dummy_moment));
 }
 
 template <int dim>
@@ -113,7 +103,7 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
     else if (form == 4)
       g = symmetric_pressure_gradient_at<dim>(ctx, i);
     else if (form == 2 || (form == 3 && surface[k]))
-      g = corrected_pressure_gradient_at<dim>(ctx, i, minimum_pressure_at<dim>(ctx, i));
+      g = corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min);
     else
       g = pressure_gradient_at<dim>(ctx, i);
     du[k] = (-dt / params.density) * g;
