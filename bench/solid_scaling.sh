@@ -21,20 +21,24 @@ out="${OUT_CSV:-$build/solid_scaling.csv}"
 echo "dim,particles,unknowns,nnz,solver,eliminate,bonds_s,assembly_s,elimination_s,setup_s,solve_s,iterations,residual,total_s,cpu_s,peak_mib" > "$out"
 
 cases=()
-[ "$mode" = quick ] || cases+=("2 1000000 gmres_amg 1")
+# 2D AMG: forward GS down / backward up and strength threshold 0.4 (README, "Static solid 2D 1e6:
+# solver configurations": same iterations, a V-cycle 21 % cheaper at 1e6), passed as overrides
+# until the static solid's defaults take them.
+amg2d="smoother=fb strong_threshold=0.4"
+[ "$mode" = quick ] || cases+=("2 1000000 gmres_amg 1 $amg2d")
 for n in 1000 10000 30000; do
   cases+=("2 $n umfpack 0" "2 $n umfpack 1" "2 $n bicgstab_ilut 0" "2 $n bicgstab_ilut 1")
 done
-for n in 1000 10000 100000; do cases+=("2 $n gmres_amg 1" "2 $n bicgstab_amg 1"); done
-[ "$mode" = quick ] || cases+=("2 300000 gmres_amg 1")
+for n in 1000 10000 100000; do cases+=("2 $n gmres_amg 1 $amg2d" "2 $n bicgstab_amg 1 $amg2d"); done
+[ "$mode" = quick ] || cases+=("2 300000 gmres_amg 1 $amg2d")
 for n in 1000 10000 30000; do cases+=("3 $n umfpack 0" "3 $n bicgstab_ilut 1"); done
-# 3D AMG: at re = 2.1 l0 with traction rows BoomerAMG makes no progress (residual ~1 after 1e4
-# iterations, also at 1e3 particles; re = 2.5 the same); at re = 3.0 it converges. So the 3D
-# AMG series runs at re = 3.0 (more non-zeros per row: not comparable with the re = 2.1 rows).
-# Why (bench/solid_3d_amg.md): the traction rows make the symmetric part of K indefinite and
-# the V-cycle divergent (one cycle amplifies some errors by 1e8-1e13).
-for n in 1000 10000 50000; do cases+=("3 $n gmres_amg 1 re=3.0 strong_threshold=0.25"); done
-[ "$mode" = quick ] || cases+=("3 200000 gmres_amg 1 re=3.0 strong_threshold=0.25")
+# 3D AMG at re = 2.1 l0 with traction rows: BoomerAMG on K itself makes no progress (the traction
+# rows make the symmetric part of K indefinite and the V-cycle divergent; bench/solid_3d_amg.md),
+# so GMRES iterates on K with the hierarchy built from the springs matrix of the same lattice
+# (amg_preconditioner=auto: springs in 3D with traction rows below re = 3 l0; solid_solve.hpp).
+for n in 1000 10000 50000; do cases+=("3 $n gmres_amg 1"); done
+# Peak memory ~64 MiB per 1e3 particles (1e5: 6.4 GiB, 2e5: 12.9 GiB): check what is free first.
+[ "$mode" = quick ] || cases+=("3 100000 gmres_amg 1" "3 200000 gmres_amg 1")
 
 for c in "${cases[@]}"; do
   # shellcheck disable=SC2086

@@ -22,7 +22,8 @@ struct MpsFluidParams {
   bool clamp_negative_pressure = true;
   Real collision_distance = 0.5;  ///< units of l0
   Real restitution = 0.2;
-  /// pressure_gradient.hpp: "minimum" or "symmetric" (case key [mps_fluid] pressure_gradient);
+  /// pressure_gradient.hpp: "minimum", "symmetric" or "symmetric_corrected" (case key
+  /// [mps_fluid] pressure_gradient);
   /// "corrected", "minimum_corrected", "surface_corrected" for diagnostics only.
   std::string pressure_gradient = "minimum";
   /// Settled start: this many steps before t = 0 with the fluid velocities zeroed after each

@@ -83,6 +83,57 @@ Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i)
 }
 
 template <int dim>
+MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i) {
+  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  MomentMatrix<dim> m = MomentMatrix<dim>::Zero();
+  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+                                             [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
+                                               if (has_pressure(kind[static_cast<std::size_t>(j)]))
+                                                 m += (w / r2) * dx * dx.transpose();
+                                             });
+  return m;
+}
+
+template <int dim>
+std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx) {
+  const Index n = ctx.particles.local_count();
+  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  std::vector<MomentMatrix<dim>> own(static_cast<std::size_t>(n), MomentMatrix<dim>::Zero());
+  parallel_for(n, [&](Index i) {
+    if (kind[static_cast<std::size_t>(i)] == Kind::fluid) own[static_cast<std::size_t>(i)] = moment_matrix_at<dim>(ctx, i);
+  });
+  std::vector<MomentMatrix<dim>> mean(static_cast<std::size_t>(n), MomentMatrix<dim>::Zero());
+  parallel_for(n, [&](Index i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (kind[k] != Kind::fluid) return;
+    MomentMatrix<dim> sum = own[k];
+    int count = 1;
+    operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+                                               [&](Index j, const Vec<dim>&, Real, Real) {
+                                                 const auto l = static_cast<std::size_t>(j);
+                                                 if (j < n && kind[l] == Kind::fluid) {
+                                                   sum += own[l];
+                                                   ++count;
+                                                 }
+                                               });
+    mean[k] = sum / Real(count);
+  });
+  return mean;
+}
+
+template <int dim>
+Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
+                                                  const MomentMatrix<dim>& mean_moment) {
+  const auto s = pressure_sums_at<dim>(ctx, i);
+  const Real pi = ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)];
+  const Real scale = Real(dim) / ctx.gradient.lattice.n0;
+  const Vec<dim> difference = s.weighted - pi * s.moment;  // sum (P_j - P_i) f_ij, fluid and wall j
+  const Vec<dim> linear = (scale * mean_moment).determinant() < Real(0.1) ? Vec<dim>(scale * difference)
+                                                                          : Vec<dim>(mean_moment.inverse() * difference);
+  return linear + scale * 2 * pi * (s.moment + s.dummy_moment);
+}
+
+template <int dim>
 void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt) {
   auto& store = ctx.particles;
   const Index n = store.local_count();
@@ -91,9 +142,12 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
                    : params.pressure_gradient == "minimum_corrected" ? 2
                    : params.pressure_gradient == "surface_corrected" ? 3
                    : params.pressure_gradient == "symmetric"         ? 4
-                                                                     : 0;
+                   : params.pressure_gradient == "symmetric_corrected" ? 5
+                                                                       : 0;
   const std::uint8_t* surface = form == 3 ? store.template add<field::FreeSurface>().data() : nullptr;
   std::vector<Vec<dim>> du(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  const std::vector<MomentMatrix<dim>> mean_moment =
+      form == 5 ? mean_moment_matrices<dim>(ctx) : std::vector<MomentMatrix<dim>>{};
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) return;
@@ -102,6 +156,8 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
       g = corrected_pressure_gradient_at<dim>(ctx, i);
     else if (form == 4)
       g = symmetric_pressure_gradient_at<dim>(ctx, i);
+    else if (form == 5)
+      g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k]);
     else if (form == 2 || (form == 3 && surface[k]))
       g = corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min);
     else
@@ -123,6 +179,12 @@ template Vec<2> symmetric_pressure_gradient_at<2>(const cases::Context<2>&, Inde
 template Vec<3> symmetric_pressure_gradient_at<3>(const cases::Context<3>&, Index);
 template Vec<2> pressure_gradient_at<2>(const cases::Context<2>&, Index);
 template Vec<3> pressure_gradient_at<3>(const cases::Context<3>&, Index);
+template MomentMatrix<2> moment_matrix_at<2>(const cases::Context<2>&, Index);
+template MomentMatrix<3> moment_matrix_at<3>(const cases::Context<3>&, Index);
+template std::vector<MomentMatrix<2>> mean_moment_matrices<2>(const cases::Context<2>&);
+template std::vector<MomentMatrix<3>> mean_moment_matrices<3>(const cases::Context<3>&);
+template Vec<2> symmetric_corrected_pressure_gradient_at<2>(const cases::Context<2>&, Index, const MomentMatrix<2>&);
+template Vec<3> symmetric_corrected_pressure_gradient_at<3>(const cases::Context<3>&, Index, const MomentMatrix<3>&);
 template void correct<2>(cases::Context<2>&, const MpsFluidParams<2>&, Real);
 template void correct<3>(cases::Context<3>&, const MpsFluidParams<3>&, Real);
 

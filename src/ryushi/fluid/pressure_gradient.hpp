@@ -1,6 +1,7 @@
 #pragma once
 // Pressure gradient and the correction of the fluid particles' velocities and positions
-// (references.md 11.1), in one of two forms (MpsFluidParams::pressure_gradient):
+// (references.md 11.1), in one of these forms (MpsFluidParams::pressure_gradient; the case key takes minimum, symmetric,
+// symmetric_corrected, the others are diagnostics):
 //
 //   "minimum" (Koshizuka, Nobe & Oka 1998; the default):
 //     <grad P>_i = d/n0 * sum_{j fluid or wall} (P_j - P^_i) (x_j - x_i)/r_ij^2 w(r_ij),
@@ -20,6 +21,21 @@
 //     >= 0 every pair is repulsive. Off the lattice the 2 P_i sum pushes a particle toward
 //     the middle of its neighbours: the tangential stiffness the minimum form lacks, which
 //     keeps a hexagonal packing at rest (validation/hydrostatic/README.md, sixth slice).
+//   "symmetric_corrected": the symmetric form with its linear part corrected by the mean moment
+//     matrix of the neighbourhood,
+//     <grad P>_i = Mbar_i^-1 sum_{j fluid, wall} (P_j - P_i) f_ij
+//                  + d/n0 * 2 P_i sum_{j fluid, wall, dummy} f_ij,      f_ij = (x_j - x_i)/r_ij^2 w,
+//     M_j = sum_{k fluid, wall} w(r_jk) (x_k - x_j)(x_k - x_j)^T / r_jk^2 and Mbar_i the mean of M_j
+//     over i and its fluid neighbours at re_gradient (the uncorrected d/n0 where
+//     d/n0 * det(Mbar_i) < 0.1). Why: on a lattice strained by eps the uncorrected sum is
+//     d/n0 M_i grad P with d/n0 M_i = I + c eps (c = (1 - N/n0)/2 on a hexagonal packing, N the
+//     neighbour count: -0.288 at re 3.1 l0), so the hydrostatic gradient rho g acting on the
+//     strain of a wave gives a spurious force c g k xi: a spring that shortened the first
+//     sloshing period by 12-13 % (validation/sloshing_2d/README.md, "Free decay"). Mbar_i equals
+//     M_i under any affine strain (every M_j alike), so that error goes; a particle displaced
+//     alone changes Mbar_i by about 1/count of its own M_i, so the form keeps most of the
+//     symmetric form's response that holds water at rest. (C_i = M_i^-1 per particle, as in
+//     "corrected", lets water at rest drift: 0.027 m/s in the 50 x 30 pool.)
 //   "minimum_corrected": C_i applied to the minimum form (P_j - P^_i);
 //   "surface_corrected": that at free-surface particles (field::FreeSurface), "minimum" elsewhere.
 //
@@ -29,6 +45,10 @@
 // under gravity at rest (the minimum form's rows slide, the corrected one's pressure decouples
 // in a checkerboard, the symmetric one pushes the square rows into a staggered packing); the
 // symmetric form on a hexagonal packing does.
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "ryushi/case/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
@@ -45,6 +65,22 @@ Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i)
 /// <grad P>_i of the "corrected" form at fluid particle i (reads field::Pressure).
 template <int dim>
 Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i);
+
+template <int dim>
+using MomentMatrix = Eigen::Matrix<Real, dim, dim>;
+
+/// M_i = sum_{j fluid or wall} w(r_ij) (x_j - x_i)(x_j - x_i)^T / r_ij^2 at re_gradient.
+template <int dim>
+MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i);
+
+/// Mbar_i of the "symmetric_corrected" form for every local particle (zero for non-fluid ones).
+template <int dim>
+std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx);
+
+/// <grad P>_i of the "symmetric_corrected" form at fluid particle i, given its Mbar_i.
+template <int dim>
+Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
+                                                  const MomentMatrix<dim>& mean_moment);
 
 /// Applies the correction to the fluid particles, in the form params.pressure_gradient.
 template <int dim>

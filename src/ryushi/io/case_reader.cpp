@@ -91,6 +91,7 @@ StaticSolidSpec read_static_solid(TableReader& t) {
   s.gradient = t.optional_choice("gradient", {"mps", "corrected", "quadratic"}, s.gradient);
   s.surface = t.optional_choice("surface", {"springs", "traction"}, s.surface);
   s.eliminate = t.optional<bool>("eliminate", s.eliminate);
+  s.amg_preconditioner = t.optional_choice("amg_preconditioner", {"auto", "springs", "operator"}, s.amg_preconditioner);
   t.finish();
   return s;
 }
@@ -99,7 +100,7 @@ MpsFluidSpec read_mps_fluid(TableReader& t) {
   MpsFluidSpec s;
   s.source = t.ref();
   s.pressure_source = t.optional_choice("pressure_source", {"number_density", "mixed"}, s.pressure_source);
-  s.pressure_gradient = t.optional_choice("pressure_gradient", {"minimum", "symmetric"}, s.pressure_gradient);
+  s.pressure_gradient = t.optional_choice("pressure_gradient", {"minimum", "symmetric", "symmetric_corrected"}, s.pressure_gradient);
   s.relaxation = t.optional_quantity("relaxation", dims::none, s.relaxation);
   t.check(s.relaxation >= 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in [0, 1] (got {})", s.relaxation));
   s.source_relaxation = t.optional_quantity("source_relaxation", dims::none, s.source_relaxation);

@@ -146,6 +146,9 @@ struct StaticSolidSpec {
   std::string gradient = "quadratic";       ///< rows (10): "mps" (the seed's), "corrected", "quadratic"
   std::string surface = "traction";         ///< near-surface rows: "springs" (the seed's), "traction"
   bool eliminate = false;                   ///< solve the displacement-only system (R, D eliminated)
+  /// AMG solvers: the hierarchy's matrix: "auto" (springs in 3D with surface = traction and
+  /// re_laplacian < 3, operator otherwise), "springs" (the springs system), "operator" (the system solved)
+  std::string amg_preconditioner = "auto";
   SourceRef source;
 };
 

@@ -52,6 +52,11 @@ class DirectSolver final : public LinearSolver {
 
   using LinearSolver::set_operator;
 
+  /// Not supported: SolverError naming the system.
+  void set_operator(const SparseMatrix&, const SparseMatrix&) override {
+    refuse_preconditioner_matrix(params_.system_name, name_);
+  }
+
   void set_operator(const SparseMatrix& A) override {
     const auto t0 = std::chrono::steady_clock::now();
     has_operator_ = false;

@@ -88,8 +88,13 @@ class HypreAmgSolver final : public LinearSolver {
   using LinearSolver::set_operator;
   using LinearSolver::update_operator;
 
-  void set_operator(const SparseMatrix& A) override { build(A, false); }
-  void update_operator(const SparseMatrix& A) override { build(A, true); }
+  void set_operator(const SparseMatrix& A) override { build(A, A, false); }
+  /// The V-cycle (hierarchy and smoother) from P's sparsified copy, the Krylov method on A.
+  void set_operator(const SparseMatrix& A, const SparseMatrix& preconditioner_matrix) override {
+    build(A, preconditioner_matrix, false);
+  }
+  bool accepts_preconditioner_matrix() const override { return true; }
+  void update_operator(const SparseMatrix& A) override { build(A, A, true); }
 
   SolveReport solve(const Vector& b, Vector& x) override {
     const auto t0 = std::chrono::steady_clock::now();
@@ -126,13 +131,16 @@ class HypreAmgSolver final : public LinearSolver {
   }
 
  private:
-  /// set_operator (reuse = false) and update_operator (reuse allowed, see amg_setup_reuse).
-  void build(const SparseMatrix& A, bool may_reuse) {
+  /// set_operator (reuse = false) and update_operator (reuse allowed, see amg_setup_reuse); the
+  /// hierarchy is built from P (P = A but for set_operator(A, P)).
+  void build(const SparseMatrix& A, const SparseMatrix& P, bool may_reuse) {
     HypreRuntime::ensure();  // once per program (MPI_Init: about 0.5 s), not timed
     const auto t0 = std::chrono::steady_clock::now();
     a_ = nullptr;
     check_operator(A, params_.system_name, name_);
+    if (&P != &A) check_preconditioner_matrix(A, P, params_.system_name, name_);
     if (symmetric_) check_symmetric(A);
+    if (symmetric_ && &P != &A) check_symmetric(P);  // CG needs a symmetric V-cycle too
     if (A.rows() % params_.block_size != 0)
       throw InputError(fmt::format("{}: {}: key 'block_size': {} unknowns are not whole blocks of {}",
                                    params_.system_name, name_, A.rows(), params_.block_size));
@@ -142,9 +150,9 @@ class HypreAmgSolver final : public LinearSolver {
     if (!reuse) release();
     krylov_matrix_ = hypre_detail::make_parcsr_view(A);  // no copy: only multiplied with
     if (!reuse) {
-      // The V-cycle's matrix (its own copy, diagonal first): A with its small couplings
-      // dropped into the diagonal, or A.
-      amg_matrix_ = hypre_detail::make_parcsr(A, params_.amg_drop_tolerance);
+      // The V-cycle's matrix (its own copy, diagonal first): P (= A unless given) with its
+      // small couplings dropped into the diagonal, or P.
+      amg_matrix_ = hypre_detail::make_parcsr(P, params_.amg_drop_tolerance);
       b_ = hypre_detail::make_par_vector(n);
       x_ = hypre_detail::make_par_vector(n);
       create_amg();
@@ -251,7 +259,7 @@ class HypreAmgSolver final : public LinearSolver {
   }
 
   // The preconditioner callbacks: the Krylov solver hands its own matrix (A), the V-cycle runs
-  // on the hierarchy's (amg_matrix_: A's sparsified copy, or an older matrix when reused);
+  // on the hierarchy's (amg_matrix_: the sparsified copy of A or P, or an older matrix when reused);
   // `self` is this solver. The set-up is done in build().
   static HYPRE_Int setup_done(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
   static HYPRE_Int v_cycle(HYPRE_Solver self, HYPRE_ParCSRMatrix, HYPRE_ParVector b, HYPRE_ParVector x) {

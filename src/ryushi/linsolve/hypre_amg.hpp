@@ -27,6 +27,11 @@
 // hierarchy of an older matrix of the same size for up to k operators (rebuilt sooner once a
 // solve needs more than 1.5x, and more than 2 above, the iterations of the first solve after
 // the set-up); set_operator always rebuilds. cg_amg checks A's symmetry in one parallel pass.
+// A separate preconditioner matrix: set_operator(A, P) builds the hierarchy and the smoother
+// from P (sparsified as above) and iterates on A, e.g. the 3D static solid with traction rows,
+// whose V-cycle diverges on its own matrix and converges on the springs matrix of the same
+// lattice (structure/solid_solve.hpp, bench/solid_3d_amg.md); P must have A's size (SolverError
+// otherwise); cg_amg checks P's symmetry too.
 // Optional: built when CMake finds hypre (Debian libhypre-dev; RYUSHI_HAVE_HYPRE); otherwise
 // the factories throw InputError saying so.
 #include <memory>

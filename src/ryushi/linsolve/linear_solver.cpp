@@ -10,6 +10,15 @@ namespace ryushi::linsolve {
 
 LinearSolver::~LinearSolver() = default;
 
+void LinearSolver::set_operator(const SparseMatrix&, const SparseMatrix&) {
+  refuse_preconditioner_matrix("linear system", name());
+}
+
+void refuse_preconditioner_matrix(const std::string& system, const std::string& solver) {
+  throw SolverError(fmt::format("{}: {} cannot build its preconditioner from a separate matrix (only gmres_amg, "
+                                "bicgstab_amg and cg_amg can): use set_operator(A)", system, solver));
+}
+
 std::string format_sci(Real x) {
   if (!std::isfinite(x)) return fmt::format("{}", x);
   std::string s = fmt::format("{:.1e}", x);  // "3.2e-04", "1.0e-10"
@@ -46,6 +55,14 @@ void check_operator(const SparseMatrix& A, const std::string& system, const std:
   if (row >= 0)
     throw SolverError(
         fmt::format("{}: {}: the matrix is singular: row {} (of {}) is zero", system, solver, row, A.rows()));
+}
+
+void check_preconditioner_matrix(const SparseMatrix& A, const SparseMatrix& P, const std::string& system,
+                                 const std::string& solver) {
+  if (P.rows() != A.rows() || P.cols() != A.cols())
+    throw SolverError(fmt::format("{}: {}: the preconditioner matrix is {} x {}, the matrix {} x {}: they must "
+                                  "have the same unknowns", system, solver, P.rows(), P.cols(), A.rows(), A.cols()));
+  check_operator(P, system + " (preconditioner matrix)", solver);
 }
 
 void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& system,

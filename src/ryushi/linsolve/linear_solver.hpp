@@ -7,6 +7,7 @@
 //   solver->set_operator(A);       // factorise / build the preconditioner; SolverError if singular
 //   auto report = solver->solve(b, x);
 //   linsolve::require_converged(report, params.system_name);   // SolverError with the figures
+//   solver->set_operator(A, P);    // (*_amg) iterate on A, the V-cycle built from P instead
 //
 // Residual: every backend reports the TRUE relative residual |b - A x|_2 / |b|_2, computed
 // after the solve (not the recursively updated one of the Krylov method).
@@ -101,6 +102,20 @@ class LinearSolver {
   virtual void set_operator(const SparseMatrix& A) = 0;
   /// A temporary would dangle: refused at compile time.
   void set_operator(const SparseMatrix&& A) = delete;
+  /// Iterate on A with the preconditioner built from a separate matrix P of A's size and unknown
+  /// numbering (an easier neighbour of A: the AMG backends build their hierarchy, smoother
+  /// included, from P instead of A). The Krylov method multiplies with A, so the solution and
+  /// the reported (true) residual are A's; P only changes how fast it gets there. Both are
+  /// referenced and must stay alive and unchanged until the next set_operator. Throws
+  /// SolverError naming the system if P's size differs from A's, for P as for A in
+  /// set_operator(A), and, by default, for a backend that cannot do this (only the *_amg ones
+  /// can; a direct solver has no preconditioner, an ILU one builds it from A).
+  virtual void set_operator(const SparseMatrix& A, const SparseMatrix& preconditioner_matrix);
+  void set_operator(const SparseMatrix&& A, const SparseMatrix& preconditioner_matrix) = delete;
+  void set_operator(const SparseMatrix& A, const SparseMatrix&& preconditioner_matrix) = delete;
+  void set_operator(const SparseMatrix&& A, const SparseMatrix&& preconditioner_matrix) = delete;
+  /// Whether set_operator(A, P) is supported by this backend.
+  virtual bool accepts_preconditioner_matrix() const { return false; }
   /// Solve A x = b for x (resized to A's size). Throws SolverError if no operator is set,
   /// b has the wrong size, or (direct backends) A turns out numerically singular.
   virtual SolveReport solve(const Vector& b, Vector& x) = 0;
@@ -121,6 +136,14 @@ void require_converged(const SolveReport& report, const std::string& system);
 /// For backends: SolverError naming the system and solver if A is not square, has a NaN or
 /// infinite entry, or has a zero row ("... is singular: row 17 (of 400) is zero").
 void check_operator(const SparseMatrix& A, const std::string& system, const std::string& solver);
+
+/// For backends with set_operator(A, P): check_operator(P) and SolverError naming the system if
+/// P is not of A's size.
+void check_preconditioner_matrix(const SparseMatrix& A, const SparseMatrix& P, const std::string& system,
+                                 const std::string& solver);
+
+/// For backends without set_operator(A, P): the SolverError that says so, naming the system.
+[[noreturn]] void refuse_preconditioner_matrix(const std::string& system, const std::string& solver);
 
 /// For backends: SolverError if no operator was set or b does not match its size n.
 void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& system,

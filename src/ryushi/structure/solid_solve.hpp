@@ -9,6 +9,17 @@
 // params.block_size is set to the unknowns per particle of the system solved (dim eliminated,
 // SolidBlock<dim>::size otherwise), so systems AMG coarsens the components of a particle
 // together. Throws SolverError (linsolve::require_converged) if the solve did not converge.
+//
+// AMG preconditioner from the springs system. With surface = traction the traction rows make
+// the symmetric part of the 3D matrix K indefinite, and BoomerAMG's V-cycle on K diverges
+// (bench/solid_3d_amg.md: no progress at re = 2.1-2.5 l0). The springs system of the same
+// input (surface = springs: the seed's row (11) at every particle; same unknowns, same
+// prescribed rows, eliminated the same way) is M-matrix-like, and its V-cycle preconditions K
+// well: GMRES iterates on the traction K (solution and residual are K's), the hierarchy is
+// built from K_springs (linsolve::LinearSolver::set_operator(A, P)). Passing the input of sys
+// as `springs_from` does this: the springs system is assembled and eliminated here, and its
+// un-eliminated matrix and recovery freed before the solve (K_springs itself lives until the
+// solve ends: one more matrix of K's size, about +1/3 of the peak memory of an AMG solve).
 #include "ryushi/linsolve/linear_solver.hpp"
 #include "ryushi/structure/solid_system.hpp"
 
@@ -20,9 +31,34 @@ struct SolidSolveResult {
   double elimination_seconds = 0;  ///< elimination + back-substitution (0 if not eliminated)
   Eigen::Index unknowns = 0;     ///< of the system actually solved
   Eigen::Index nonzeros = 0;     ///< of its matrix
+  /// The springs preconditioner system (0 when none): its assembly and elimination time, and
+  /// the non-zeros of the matrix the hierarchy was built from.
+  double preconditioner_assembly_seconds = 0;
+  double preconditioner_elimination_seconds = 0;
+  Eigen::Index preconditioner_nonzeros = 0;
 };
 
+/// Which matrix an AMG backend builds its hierarchy from ([static_solid] amg_preconditioner).
+///   automatic  springs in 3D with surface = traction and re < 3 l0, the operator otherwise;
+///   springs    the springs system of the same input (whenever surface = traction);
+///   operator_matrix  the matrix solved.
+/// Why automatic draws the line there (gmres_amg iterations to 1e-8 on the 3D cantilever of
+/// bench_solid at 972 particles, operator / springs; bench/solid_3d_amg.md): re 2.1 and 2.5 l0
+/// no convergence / 355 and 180; re 2.75: 136 / 172; re 3.0: 55 / 197; re 4.0: 49 / 194. In 2D
+/// the operator's hierarchy works: 26 / 74 at 1e4 particles, 29 / 76 at 1e5 (re 2.1).
+enum class AmgPreconditioner { automatic, springs, operator_matrix };
+
+/// Whether the springs system should precondition: the backend accepts a preconditioner matrix
+/// (the *_amg ones), the system has traction rows (surface = traction; a springs system is its
+/// own springs system) and the choice is springs, or automatic in 3D with re_over_l0 < 3.
+bool use_springs_preconditioner(int dim, Real re_over_l0, SurfaceTreatment surface, AmgPreconditioner choice,
+                                const linsolve::SolverParams& params);
+
+/// Solve sys (assembled from `springs_from` if that is given, see the file comment: then the
+/// AMG hierarchy is built from the springs system of springs_from; the backend must accept a
+/// preconditioner matrix, SolverError otherwise).
 template <int dim>
-SolidSolveResult solve_solid_system(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate);
+SolidSolveResult solve_solid_system(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate,
+                                    const SolidSystemInput<dim>* springs_from = nullptr);
 
 }  // namespace ryushi::structure

@@ -22,6 +22,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+AmgPreconditioner amg_preconditioner_of(const std::string& s) {
+  if (s == "springs") return AmgPreconditioner::springs;
+  if (s == "operator") return AmgPreconditioner::operator_matrix;
+  return AmgPreconditioner::automatic;
+}
+
 RotationDivergenceForm form_of(const std::string& s) {
   if (s == "mps") return RotationDivergenceForm::mps;
   if (s == "corrected") return RotationDivergenceForm::corrected;
@@ -155,10 +161,25 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   // coarsened as one) takes 26 iterations where the unknown-based approach takes 58 (1e5 particles,
   // bench/bench_solid.cpp); in 3D it is the other way round (1759 vs 88 at 1e3, re = 3 l0).
   params.amg_nodal = spec_.static_solid.eliminate && dim == 2;
+  // 2D eliminated system: forward Gauss-Seidel down, backward up (2 sweeps a level instead of 4)
+  // and strength threshold 0.4: the same 31-32 iterations, a V-cycle ~21 % cheaper; the 1e6
+  // cantilever in 55-58 s instead of 62-70 s on the idle VM (bench/README.md, "Static solid 2D
+  // 1e6: solver configurations"). The fluid sets its own AMG settings (fluid_params.cpp).
+  if (spec_.static_solid.eliminate && dim == 2) {
+    params.amg_strong_threshold = 0.4;
+    params.amg_smoother = linsolve::AmgSmoother::forward_backward_gauss_seidel;
+  }
   params.system_name = "static solid " + names;
+  // The AMG hierarchy from the springs system of the same bodies where the traction rows would
+  // make the V-cycle diverge (3D, re < 3 l0; solid_solve.hpp, bench/solid_3d_amg.md).
+  const AmgPreconditioner choice = amg_preconditioner_of(spec_.static_solid.amg_preconditioner);
+  const bool springs_preconditioner = use_springs_preconditioner(dim, re / ctx.l0, in.surface, choice, params);
+  if (choice == AmgPreconditioner::springs && in.surface == SurfaceTreatment::traction && !springs_preconditioner)
+    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"springs\" needs an AMG linear_solver "
+                                 "(gmres_amg, bicgstab_amg), got '{}'", spec_.file, params.type));
   SolidSolveResult solved;
   try {
-    solved = solve_solid_system<dim>(sys, params, spec_.static_solid.eliminate);
+    solved = solve_solid_system<dim>(sys, params, spec_.static_solid.eliminate, springs_preconditioner ? &in : nullptr);
   } catch (const SolverError& e) {
     throw SolverError(std::string(e.what()) +
                       " (a singular system usually means a body is not held against rigid motion: "
@@ -186,6 +207,8 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   stats_["solved_unknowns"] = static_cast<double>(solved.unknowns);  // after elimination, if any
   stats_["solved_non_zeros"] = static_cast<double>(solved.nonzeros);
   stats_["elimination_seconds"] = solved.elimination_seconds;
+  stats_["preconditioner_seconds"] = solved.preconditioner_assembly_seconds + solved.preconditioner_elimination_seconds;
+  stats_["preconditioner_non_zeros"] = static_cast<double>(solved.preconditioner_nonzeros);  // 0: the operator's
   stats_["bonds"] = static_cast<double>(bonds.bond_count());
   double traction_rows = 0, fit_rows = 0;
   for (const SolidRow r : sys.row_kind) {

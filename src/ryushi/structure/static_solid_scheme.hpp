@@ -6,9 +6,12 @@
 //   2. loads and constraints from [boundary.*] of type "displacement" / "traction" and gravity
 //      (solid_boundary.hpp); a solid body with no prescribed displacement is an InputError,
 //   3. assembly of (6), (10), (11) and one linear solve ([static_solid] linear_solver;
-//      a singular system is a SolverError that names the body and says how to hold it),
+//      a singular system is a SolverError that names the body and says how to hold it; an AMG
+//      solver with traction rows in 3D builds its hierarchy from the springs system of the same
+//      bodies, [static_solid] amg_preconditioner, solid_solve.hpp),
 //   4. recovery of strain, stress, von Mises stress and deformed positions (solid_recovery.hpp).
-// statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual.
+// statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual,
+// preconditioner_seconds and preconditioner_non_zeros (the springs system; 0 without it).
 #include "ryushi/case/time_scheme.hpp"
 
 namespace ryushi::structure {

@@ -1,4 +1,4 @@
-// The "corrected" and "symmetric" pressure gradients and the particle shifting against exact answers.
+// The "corrected", "symmetric" and "symmetric_corrected" pressure gradients and the particle shifting against exact answers.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -82,10 +82,43 @@ TEST(PressureGradient, SymmetricFormConservesMomentumBetweenFluidParticles) {
   EXPECT_GT(total_minimum.norm(), 1e-3 * scale);
 }
 
+TEST(PressureGradient, SymmetricCorrectedFormIsExactForALinearPressureOnAShearedLattice) {
+  // Simple shear x += gamma y: every interior moment matrix becomes M = n0/d (I + c eps), so the
+  // uncorrected symmetric sum is d/n0 M grad P, off by O(gamma |grad P|); the mean-moment
+  // correction removes it exactly (all M_j of the neighbourhood alike).
+  auto ctx = test::lattice_context(20, 20, 0.01);
+  auto& x = ctx.particles.get<field::Position>();
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) x[k].x() += 0.05 * x[k].y();
+  ctx.update_neighbors();
+  linear_pressure(ctx);
+  const Vec<2> exact(2000, -5000);
+  const Index centre = 10 * 20 + 10;
+  const Vec<2> corrected = symmetric_corrected_pressure_gradient_at<2>(ctx, centre, mean_moment_matrices<2>(ctx)[centre]);
+  EXPECT_LT((corrected - exact).norm(), 1e-9 * exact.norm());
+  const Vec<2> symmetric = symmetric_pressure_gradient_at<2>(ctx, centre);
+  const Real scale = 2 / ctx.gradient.lattice.n0;
+  EXPECT_LT((symmetric - scale * moment_matrix_at<2>(ctx, centre) * exact).norm(), 1e-9 * exact.norm());
+  EXPECT_GT((symmetric - exact).norm(), 0.005 * exact.norm());
+}
+
+TEST(PressureGradient, SymmetricCorrectedFormEqualsTheSymmetricOneOnTheLattice) {
+  // Interior of the undisturbed lattice: Mbar = M = n0/d I, any pressure field.
+  auto ctx = test::lattice_context(20, 20, 0.01);
+  auto& p = ctx.particles.get<field::Pressure>();
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) p[k] = 300 + 200 * std::sin(1.3 * k);
+  const auto mean = mean_moment_matrices<2>(ctx);
+  for (const Index i : {8 * 20 + 8, 10 * 20 + 11, 11 * 20 + 9}) {
+    const Vec<2> symmetric = symmetric_pressure_gradient_at<2>(ctx, i);
+    EXPECT_LT((symmetric_corrected_pressure_gradient_at<2>(ctx, i, mean[i]) - symmetric).norm(), 1e-10 * symmetric.norm()) << i;
+  }
+}
+
 TEST(PressureGradient, CaseKeyChoosesTheFormAndRejectsOthersByName) {
   ryushi::test::WaterTank t;
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric\"\n";
   EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "sym.toml", {})).pressure_gradient, "symmetric");
+  t.tables = "[mps_fluid]\npressure_gradient = \"symmetric_corrected\"\n";
+  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "symc.toml", {})).pressure_gradient, "symmetric_corrected");
   t.tables.clear();
   EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, "minimum");
   t.tables = "[mps_fluid]\npressure_gradient = \"corrected\"\n";  // diagnostics only: not a case value
