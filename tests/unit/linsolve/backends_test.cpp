@@ -31,11 +31,7 @@ Vector smooth_field(int n) {
 }
 
 /// A deterministic non-smooth vector with entries in [-1, 1].
-Vector pseudo_random(Eigen::Index n) {
-  Vector x(n);
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = std::sin(1.0 + 12.9898 * static_cast<Real>(i));
-  return x;
-}
+using test::pseudo_random;
 
 class Backend : public ::testing::TestWithParam<std::string> {
  protected:

@@ -18,19 +18,9 @@ namespace {
 
 using test::params_for;
 
-Vector pseudo_random(Eigen::Index n, Real seed = 1.0) {
-  Vector x(n);
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = std::sin(seed + 12.9898 * static_cast<Real>(i));
-  return x;
-}
+using test::lu_solution;
+using test::pseudo_random;
 
-Vector lu_solution(const SparseMatrix& A, const Vector& b) {
-  auto lu = make_linear_solver(params_for("sparse_lu"));
-  lu->set_operator(A);
-  Vector x;
-  lu->solve(b, x);
-  return x;
-}
 
 /// -ax u_xx - ay u_yy + shift u on an n x n grid (5 points, Dirichlet): SPD, smallest
 /// eigenvalue >= shift + 2 (ax + ay) (1 - cos(pi / (n + 1))).

@@ -29,19 +29,9 @@ static_assert(!takes_temporary_preconditioner<SparseMatrix>);
 static_assert(!takes_temporary_operator<SparseMatrix>);
 static_assert(takes_pair<SparseMatrix>);
 
-Vector pseudo_random(Eigen::Index n) {
-  Vector x(n);
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = std::sin(1.0 + 12.9898 * static_cast<Real>(i));
-  return x;
-}
+using test::lu_solution;
+using test::pseudo_random;
 
-Vector lu_solution(const SparseMatrix& A, const Vector& b) {
-  auto lu = make_linear_solver(params_for("sparse_lu"));
-  lu->set_operator(A);
-  Vector x;
-  lu->solve(b, x);
-  return x;
-}
 
 /// The diagonal of A as a matrix (a V-cycle built from it is a Jacobi step).
 SparseMatrix diagonal_of(const SparseMatrix& A) {
