@@ -88,8 +88,9 @@ StaticSolidSpec read_static_solid(TableReader& t) {
   t.check(s.tolerance > 0 && s.tolerance < 1, "tolerance", fmt::format("must be in (0, 1) (got {})", s.tolerance));
   s.max_iterations = t.optional<int>("max_iterations", s.max_iterations);
   t.check(s.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.max_iterations));
-  s.gradient = t.optional_choice("gradient", {"mps", "corrected", "quadratic"}, s.gradient);
+  s.gradient = t.optional_choice("gradient", {"mps", "corrected", "quadratic", "cubic"}, s.gradient);
   s.surface = t.optional_choice("surface", {"springs", "traction"}, s.surface);
+  s.surface_fit = t.optional_choice("surface_fit", {"quadratic", "cubic"}, s.surface_fit);
   s.eliminate = t.optional<bool>("eliminate", s.eliminate);
   s.amg_preconditioner = t.optional_choice("amg_preconditioner", {"auto", "springs", "operator"}, s.amg_preconditioner);
   t.finish();

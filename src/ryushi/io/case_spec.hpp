@@ -143,8 +143,9 @@ struct StaticSolidSpec {
   std::string linear_solver = "sparse_lu";  ///< a linsolve backend name
   Real tolerance = 1e-10;                   ///< relative residual
   int max_iterations = 10000;               ///< iterative backends
-  std::string gradient = "quadratic";       ///< rows (10): "mps" (the seed's), "corrected", "quadratic"
+  std::string gradient = "quadratic";       ///< rows (10): "mps" (the seed's), "corrected", "quadratic", "cubic"
   std::string surface = "traction";         ///< near-surface rows: "springs" (the seed's), "traction"
+  std::string surface_fit = "quadratic";    ///< surface = traction: the near-surface fits, "quadratic" or "cubic"
   bool eliminate = false;                   ///< solve the displacement-only system (R, D eliminated)
   /// AMG solvers: the hierarchy's matrix: "auto" (springs in 3D with surface = traction and
   /// re_laplacian < 3, operator otherwise), "springs" (the springs system), "operator" (the system solved)

@@ -5,6 +5,7 @@
 //
 //   phi_j - phi_i  ~  g . dx_j                               (linear fit)
 //   phi_j - phi_i  ~  g . dx_j + 1/2 dx_j^T H dx_j           (quadratic fit)
+//   phi_j - phi_i  ~  ... + 1/6 T(dx_j, dx_j, dx_j)           (cubic fit)
 //
 // in the least-squares sense with weights w_j / |dx_j|^2. The fit is linear in the data, so it
 // gives per-bond weights:
@@ -38,6 +39,19 @@ bool linear_fit_weights(std::span<const Vec<dim>> dx, std::span<const Real> w, L
 template <int dim>
 bool quadratic_fit_weights(std::span<const Vec<dim>> dx, std::span<const Real> w, Real length,
                            LocalFitWeights<dim>& out);
+
+/// Number of fit coefficients (monomials of degree 1 .. order) in dim dimensions: 5 / 9 in 2D
+/// and 9 / 19 in 3D for order 2 / 3.
+int polynomial_fit_terms(int dim, int order);
+
+/// Fit by the monomials of degree 1 .. order (2: the quadratic fit above; 3: also cubic terms,
+/// so that gradient and Laplacian are exact for cubic fields; on an interior lattice its
+/// gradient differs from the plain MPS one by the third-order bias the MPS form carries).
+/// False if the moment matrix is singular (too few bonds, e.g. a 2D corner at re = 3 l0 has 8
+/// bonds for 9 cubic coefficients).
+template <int dim>
+bool polynomial_fit_weights(std::span<const Vec<dim>> dx, std::span<const Real> w, Real length, int order,
+                            LocalFitWeights<dim>& out);
 
 /// First moment sum_j w_j dx_j / |dx_j|^2: zero on a full lattice neighbourhood, pointing into
 /// the body at a free surface (minus its direction is the outward normal estimate).

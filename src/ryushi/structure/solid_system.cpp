@@ -36,7 +36,10 @@ struct LocalRows {
   SolidRow row = SolidRow::pair;
   Vec<dim> normal = Vec<dim>::Zero();  ///< outward, for row == traction
   std::vector<Vec<dim>> q;           ///< gradient weights of the R and D rows (10)
-  operators::LocalFitWeights<dim> fit;  ///< quadratic fit, for rows fit and traction
+  operators::LocalFitWeights<dim> fit;  ///< quadratic or cubic fit, for rows fit and traction
+  /// The particles of fit and q when the cubic fit needed the extended neighbourhood
+  /// (bond_neighbourhood.hpp); empty: the particle's bonds, in bond-list order.
+  std::vector<Index> fit_partners;
   bool degenerate = false;           ///< a needed fit is singular
 };
 
@@ -57,9 +60,31 @@ Vec<dim> surface_normal(const std::vector<Vec<dim>>& dxs, const std::vector<Real
   return -m.normalized();
 }
 
-template <int dim>
+/// The fit of a truncated particle: the cubic one over its extended neighbourhood where it is
+/// asked for and regular, else the quadratic one over its bonds. False if that is singular too.
+/// (The particle's own bonds do not determine a cubic at a face for re <= 3 l0, and where they
+/// just do, as at re = 3.1 l0 with one bond on the fourth lattice line, or near a curved hole,
+/// the fit is ill-conditioned: the plate with a hole gave SCF errors of 100 % and more.)
+template <int dim, class RadiusOf, class Usable>
+bool truncated_fit(const SolidSystemInput<dim>& in, Index i, const std::vector<Vec<dim>>& dxs,
+                   const std::vector<Real>& ws, Real re_i, RadiusOf&& radius_of, Usable&& usable, LocalRows<dim>& lr) {
+  const std::span<const Vec<dim>> dx(dxs);
+  const std::span<const Real> w(ws);
+  if (in.surface_fit_order >= 3) {
+    std::vector<Vec<dim>> ext_dx;
+    std::vector<Real> ext_w;
+    const Real radius = extended_neighbourhood<dim>(i, in.x, *in.bonds, radius_of, usable, lr.fit_partners, ext_dx, ext_w);
+    if (operators::polynomial_fit_weights<dim>(std::span<const Vec<dim>>(ext_dx), std::span<const Real>(ext_w), radius,
+                                               3, lr.fit))
+      return true;
+    lr.fit_partners.clear();
+  }
+  return operators::quadratic_fit_weights<dim>(dx, w, re_i, lr.fit);
+}
+
+template <int dim, class RadiusOf, class Usable>
 LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::vector<Vec<dim>>& dxs,
-                          const std::vector<Real>& ws, Real re_i) {
+                          const std::vector<Real>& ws, Real re_i, RadiusOf&& radius_of, Usable&& usable) {
   LocalRows<dim> lr;
   lr.re = re_i;
   for (const Real w : ws) lr.density += w;
@@ -76,7 +101,7 @@ LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::v
       for (std::size_t k = 0; k < dxs.size() && !on_traction; ++k)
         outward_bond = outward_bond || (ws[k] > 0 && dxs[k].dot(lr.normal) > surface_cone_cosine * dxs[k].norm());
       lr.row = on_traction || !outward_bond ? SolidRow::traction : SolidRow::fit;
-      lr.degenerate = !operators::quadratic_fit_weights<dim>(dx, w, re_i, lr.fit);
+      lr.degenerate = !truncated_fit<dim>(in, i, dxs, ws, re_i, radius_of, usable, lr);
       lr.q = lr.fit.gradient;
       return lr;
     }
@@ -92,6 +117,12 @@ LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::v
       lr.degenerate = !operators::linear_fit_weights<dim>(dx, w, g);
       lr.q = std::move(g.gradient);
       break;
+    case RotationDivergenceForm::cubic:
+      if (operators::polynomial_fit_weights<dim>(dx, w, re_i, 3, g)) {
+        lr.q = std::move(g.gradient);
+        break;
+      }
+      [[fallthrough]];
     case RotationDivergenceForm::quadratic:
       // Falls back to the corrected gradient where the quadratic fit is singular.
       if (!operators::quadratic_fit_weights<dim>(dx, w, re_i, g))
@@ -130,7 +161,7 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     std::vector<Vec<dim>> dxs;
     std::vector<Real> ws;
     bond_neighbourhood<dim>(i, in.x, bonds, radius_of, usable, dxs, ws);
-    local[static_cast<std::size_t>(k)] = local_rows<dim>(in, i, dxs, ws, radius_of(i));
+    local[static_cast<std::size_t>(k)] = local_rows<dim>(in, i, dxs, ws, radius_of(i), radius_of, usable);
   });
   for (Index k = 0; k < blocks; ++k) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
@@ -194,14 +225,11 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
       }
     }
 
-    std::size_t entry = 0;
-    bonds.for_each_bond(i, [&](Index j, Index b) {
-      const std::size_t e = entry++;
-      if (!usable(j, b)) return;
+    // The terms of partner j (fit or bond entry e); w: the pair weight (for row (11)).
+    auto partner_terms = [&](Index j, std::size_t e, Real w) {
       const Vec<dim> q = lr.q[e];
       const Vec<dim> dx = in.x[static_cast<std::size_t>(j)] - in.x[ii];
-      const Real r = dx.norm(), w = kernels::pair_weight(r, lr.re, radius_of(j));
-      if (w == 0) return;
+      const Real r = dx.norm();
       // (10): grad u_i = sum_j (u_j - u_i) q_j^T; D_i = sum (u_j - u_i).q, R_i = sum
       // (u_j - u_i).(-q_y, q_x) (2D) or sum q x (u_j - u_i) (3D).
       if constexpr (dim == 2) {
@@ -287,7 +315,18 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
           emit(ra, col(i, B::rotation(p)), -hr * t[qq]);
         }
       }
-    });
+    };
+    if (!lr.fit_partners.empty()) {
+      for (std::size_t e = 0; e < lr.fit_partners.size(); ++e) partner_terms(lr.fit_partners[e], e, 0);
+    } else {
+      std::size_t entry = 0;
+      bonds.for_each_bond(i, [&](Index j, Index b) {
+        const std::size_t e = entry++;
+        if (!usable(j, b)) return;
+        const Real w = kernels::pair_weight((in.x[static_cast<std::size_t>(j)] - in.x[ii]).norm(), lr.re, radius_of(j));
+        if (w != 0) partner_terms(j, e, w);
+      });
+    }
     for (int a = 0; a < dim; ++a) {
       const Eigen::Index ra = row0 + B::u(a);
       if (!free(a)) sys.rhs[ra] = in.fixed_value[ii][a];

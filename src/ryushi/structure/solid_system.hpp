@@ -40,8 +40,20 @@
 //   - otherwise (truncated, not outermost): (5) with quadratic-fit derivatives,
 //       2 mu lap u + mu curl R + lambda grad D = -f;
 //   and the R and D rows (10) of every truncated particle use the quadratic fit.
-// Both treatments are exact for linear fields; `traction` is also exact for quadratic fields
-// at every row, so the error is O(l0^2).
+// The fits of these rows are quadratic over the particle's bonds (surface_fit_order = 2, the
+// default) or cubic (3) over its extended neighbourhood (its bonds and its partners' bonds
+// closer than re_i + its shortest bond; bond_neighbourhood.hpp: a face particle's own bonds at
+// re = 2.1 or 3.0 l0 lie on three lattice lines and do not determine a cubic), quadratic where
+// that is singular. Both treatments are exact for linear fields; `traction` is exact for
+// quadratic fields at every row and, with cubic fits, for cubic fields at every near-surface
+// row; with form = cubic as well, at every row, so a cubic solution (the Timoshenko
+// cantilever) is reproduced to round-off. Why cubic is not the default
+// (validation/cantilever/README.md): on a smooth non-polynomial field both fits converge at
+// second order with errors within 1.5x of each other (the interior rows' O(l0^2) error
+// dominates), and where a traction face meets a free face with incompatible data (a uniform
+// end shear on a clamped beam) the cubic rows converge more slowly (observed order 1.1 against
+// 1.7 in 2D) and make the beam more flexible than the quadratic rows do: +5.4 % and +2.8 % at
+// l0 = b/16 and b/32 in 2D, +11 % at b/8 in 3D.
 //
 // Non-uniform spacing: with per-particle radii re_i (`radius`), a bond uses re_ij =
 // (re_i + re_j)/2 in w (symmetric pair weights); n0 is the same for every particle (w is
@@ -72,8 +84,12 @@ using DenseVector = linsolve::Vector;
 ///              quadratic terms (weights w/r^2): on the interior of the lattice the odd moments
 ///              vanish and it equals the other two; at free surfaces and corners it is exact
 ///              for quadratic u (pure bending), which removes the O(l0) surface error of the
-///              other forms (falls back to corrected where the fit is singular).
-enum class RotationDivergenceForm { mps, corrected, quadratic };
+///              other forms (falls back to corrected where the fit is singular);
+///   cubic      the linear part of a cubic fit (operators/local_fit.hpp): exact for cubic u at
+///              every particle, interior ones included (where it differs from the seed's form by
+///              the O(l0^2) third-order bias); falls back to quadratic where singular. Applies
+///              to the particles with a full neighbourhood; see surface_fit_order for the others.
+enum class RotationDivergenceForm { mps, corrected, quadratic, cubic };
 
 /// Rows of the particles near a free surface or a traction boundary (see the file comment).
 enum class SurfaceTreatment { springs, traction };
@@ -106,6 +122,7 @@ struct SolidSystemInput {
   Real n0 = 0;                            ///< of the reference lattice at re
   RotationDivergenceForm form = RotationDivergenceForm::quadratic;
   SurfaceTreatment surface = SurfaceTreatment::springs;
+  int surface_fit_order = 2;  ///< fits of the traction and fit rows: 2 (quadratic) or 3 (cubic; see above)
 };
 
 /// What kind of momentum row each particle got (for output and tests).

@@ -31,6 +31,7 @@ AmgPreconditioner amg_preconditioner_of(const std::string& s) {
 RotationDivergenceForm form_of(const std::string& s) {
   if (s == "mps") return RotationDivergenceForm::mps;
   if (s == "corrected") return RotationDivergenceForm::corrected;
+  if (s == "cubic") return RotationDivergenceForm::cubic;
   return RotationDivergenceForm::quadratic;
 }
 
@@ -148,6 +149,7 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   in.re = re;
   in.n0 = ctx.laplacian.lattice.n0;
   in.form = form_of(spec_.static_solid.gradient);
+  in.surface_fit_order = spec_.static_solid.surface_fit == "quadratic" ? 2 : 3;
   const SolidSystem sys = assemble_solid_system<dim>(in);
   stats_["assembly_seconds"] = seconds_since(t0);
 

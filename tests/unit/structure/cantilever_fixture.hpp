@@ -30,6 +30,7 @@ struct CantileverOptions {
   int nx = 17;
   RotationDivergenceForm form = RotationDivergenceForm::quadratic;
   SurfaceTreatment surface = SurfaceTreatment::springs;
+  int surface_fit_order = 2;      ///< traction: SolidSystemInput::surface_fit_order
   Real surface_margin = 0;      ///< springs: exact solution of a beam deeper by 2 margin l0
 };
 
@@ -51,6 +52,7 @@ inline CantileverResult solve_cantilever(const CantileverOptions& o = {}) {
   auto in = homogeneous_solid_input<2>(x, bonds, c.mu, c.lambda, re, kernels::lattice_constants<2>(re_over_l0, l0).n0);
   in.form = o.form;
   in.surface = o.surface;
+  in.surface_fit_order = o.surface_fit_order;
   CantileverResult res;
   std::vector<Index> tip_face;
   for (Index i = 0; i < n; ++i) {

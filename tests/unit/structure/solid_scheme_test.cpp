@@ -108,6 +108,35 @@ region = { shape = { type = "rectangle", min = [0.95, -0.05], max = [1.05, 0.65]
   EXPECT_EQ(s.statistics.at("boundary_particles.pull"), 7);
 }
 
+/// [static_solid] surface_fit: quadratic by default; cubic reaches the assembly (the extended
+/// fits of the near-surface rows add non-zeros); a bad value names the file and key.
+TEST(StaticSolidScheme, SurfaceFitKeyIsReadAndUsed) {
+  const std::string bc = R"(
+[boundary.left]
+type = "displacement"
+region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65] } }
+)";
+  auto with = [&](const std::string& line) {
+    std::string text = block_case(bc);
+    text.insert(text.find("[output]"), "[static_solid]\n" + line + "\n");
+    return text;
+  };
+  EXPECT_EQ(io::parse_case(block_case(bc), "a.toml", {}).static_solid.surface_fit, "quadratic");
+  EXPECT_EQ(io::parse_case(with("surface_fit = \"cubic\""), "a.toml", {}).static_solid.surface_fit, "cubic");
+  EXPECT_EQ(io::parse_case(with("gradient = \"cubic\""), "a.toml", {}).static_solid.gradient, "cubic");
+  const auto quadratic = run_case(block_case(bc), "fit_quadratic");
+  const auto cubic = run_case(with("surface_fit = \"cubic\""), "fit_cubic");
+  EXPECT_GT(cubic.statistics.at("non_zeros"), quadratic.statistics.at("non_zeros"));
+  try {
+    io::parse_case(with("surface_fit = \"quartic\""), "bad_fit.toml", {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad_fit.toml"), std::string::npos) << what;
+    EXPECT_NE(what.find("surface_fit"), std::string::npos) << what;
+  }
+}
+
 TEST(StaticSolidScheme, Runs3DBlockUnderTractionAndGravity) {
   const std::string text = R"(
 [simulation]
