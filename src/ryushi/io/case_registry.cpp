@@ -43,6 +43,9 @@ const std::vector<TypeSchema>& boundary_types() {
                            {"axis", V::vector, dims::none, false, {}, ""},
                            {"pressure", V::number, dims::pressure, false, {}, ""},
                            {"value", V::vector, dims::pressure, false, {}, ""}})},
+      // Static solid: a plane of mirror symmetry through the region's particles, normal to a
+      // coordinate axis (`normal`: outward from the body, across the cut; symmetry_planes.hpp).
+      {"symmetry", {{"normal", V::vector, dims::none, true, {}, ""}}},
       // MPS fluid: the wall and dummy particles of the region move rigidly by d(t) along
       // `direction` (fluid/wall_motion.hpp); the law's keys are checked by wall_motions().
       {"motion",

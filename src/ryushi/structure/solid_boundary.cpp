@@ -1,6 +1,7 @@
 #include "ryushi/structure/solid_boundary.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <functional>
@@ -149,6 +150,53 @@ void add_traction(const io::BoundarySpec& b, const std::vector<Index>& sel, std:
   }
 }
 
+/// The plane of a "symmetry" boundary, through the particles its region selects, with u_axis = 0
+/// prescribed on them. Checks that the normal is a coordinate axis, that the selected particles
+/// lie on one plane, that no solid particle lies beyond it and that every solid particle on it
+/// is selected.
+template <int dim>
+SymmetryPlane symmetry_plane(const io::BoundarySpec& b, const std::vector<Index>& sel, std::span<const Vec<dim>> x,
+                             const std::vector<const ElasticConstants*>& material, Real l0, SolidLoads<dim>& loads) {
+  const Vec<dim> normal = vector<dim>(b, "normal");
+  int axis = -1, nonzero = 0;
+  for (int a = 0; a < dim; ++a)
+    if (normal[a] != 0) {
+      axis = a;
+      ++nonzero;
+    }
+  if (nonzero != 1)
+    throw InputError(fmt::format("{}: a symmetry plane must be normal to a coordinate axis (got [{}])",
+                                 where(b, "normal"), fmt::join(normal.data(), normal.data() + dim, ", ")));
+  const Real tol = 1e-6 * l0, side = normal[axis] > 0 ? 1 : -1;
+  const Real c = x[static_cast<std::size_t>(sel.front())][axis];
+  auto at = [&](std::size_t k) { return fmt::format("({})", fmt::join(x[k].data(), x[k].data() + dim, ", ")); };
+  const char* name = "xyz";
+  for (const Index i : sel)
+    if (std::abs(x[static_cast<std::size_t>(i)][axis] - c) > tol)
+      throw InputError(fmt::format("{}:{}: boundary '{}' (symmetry): its region selects particles off one plane {} = "
+                                   "const: particle {} at {} against {} = {}", b.source.file, b.source.line, b.name,
+                                   name[axis], i, at(static_cast<std::size_t>(i)), name[axis], c));
+  std::vector<bool> selected(x.size(), false);
+  for (const Index i : sel) selected[static_cast<std::size_t>(i)] = true;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (!material[k]) continue;
+    const Real d = side * (x[k][axis] - c);
+    if (d > tol)
+      throw InputError(fmt::format("{}:{}: boundary '{}' (symmetry): solid particle {} at {} lies beyond the plane {} = "
+                                   "{} (the normal must point out of the body, across the cut)", b.source.file,
+                                   b.source.line, b.name, k, at(k), name[axis], c));
+    if (std::abs(d) <= tol && !selected[k])
+      throw InputError(fmt::format("{}:{}: boundary '{}' (symmetry): solid particle {} at {} lies on the plane {} = {} "
+                                   "but the region does not select it", b.source.file, b.source.line, b.name, k,
+                                   at(k), name[axis], c));
+  }
+  for (const Index i : sel) {
+    loads.fixed[static_cast<std::size_t>(i)] |= static_cast<std::uint8_t>(1u << axis);
+    loads.fixed_value[static_cast<std::size_t>(i)][axis] = 0;
+  }
+  return {axis, c};
+}
+
 }  // namespace
 
 template <int dim>
@@ -172,7 +220,7 @@ SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<
 
   const auto ids = geometry::body_ids(spec);
   for (const auto& b : spec.boundaries) {
-    if (b.type != "displacement" && b.type != "traction") continue;
+    if (b.type != "displacement" && b.type != "traction" && b.type != "symmetry") continue;
     const geometry::Region<dim> region(b.region, ids, 1e-9 * l0);
     std::vector<Index> sel;
     for (const Index i : region.select(particles))
@@ -181,6 +229,18 @@ SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<
       throw InputError(fmt::format("{}:{}: boundary '{}': its region selects no solid particle",
                                    b.source.file, b.source.line, b.name));
     loads.selected[b.name] = static_cast<Index>(sel.size());
+    if (b.type == "symmetry") {
+      const SymmetryPlane plane = symmetry_plane<dim>(b, sel, std::span<const Vec<dim>>(x.data(), x.size()), material,
+                                                      l0, loads);
+      for (std::size_t k = 0; k < loads.symmetry.size(); ++k)
+        if (loads.symmetry[k].axis == plane.axis)
+          throw InputError(fmt::format("{}:{}: boundary '{}' (symmetry): a second symmetry plane normal to the same "
+                                       "axis as boundary '{}' (a body between two parallel mirrors is not supported)",
+                                       b.source.file, b.source.line, b.name, loads.symmetry_names[k]));
+      loads.symmetry.push_back(plane);
+      loads.symmetry_names.push_back(b.name);
+      continue;
+    }
     const ElasticConstants& c = *material[static_cast<std::size_t>(sel.front())];
     const auto exact = exact_field(b, c, dim);
     if (b.type == "displacement") {

@@ -10,6 +10,11 @@
 //                          `center` along `axis` if given); t = `value` or sigma_exact . n
 //                          (`function`), minus `pressure` n. Springs forces by
 //                          traction_load.hpp (flat) or t(x_i) l0^(dim-1) (curved).
+//   type = "symmetry"      a plane of mirror symmetry through the region's particles, normal to a
+//                          coordinate axis (`normal`: the outward normal of the cut face): u_n = 0
+//                          on them, and the solver adds the mirror images of the bonds that
+//                          reach across (symmetry_planes.hpp). Every solid particle on the plane
+//                          must be selected, none may lie beyond it.
 //
 // Function keys: timoshenko: load P (N/m), length L, depth D (m); E, nu and plane from the
 // material of the region's body. kirsch: stress (Pa), radius (m). Both are 2D only.
@@ -20,6 +25,7 @@
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
+#include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
 
@@ -38,6 +44,8 @@ struct SolidLoads {
   /// sigma n = t holds when sigma n_k = t_k holds on every face k.
   std::vector<Vec<dim>> traction_normal, traction;
   std::map<std::string, Index> selected; ///< boundary name -> solid particles it acts on
+  std::vector<SymmetryPlane> symmetry;   ///< of the "symmetry" boundaries, distinct axes
+  std::vector<std::string> symmetry_names;
 };
 
 /// `material[i]`: the constants of solid particle i (nullptr for the other particles).

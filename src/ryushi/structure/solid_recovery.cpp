@@ -7,12 +7,14 @@
 #include "ryushi/operators/local_fit.hpp"
 #include "ryushi/structure/bond_neighbourhood.hpp"
 #include "ryushi/structure/solid_fields.hpp"
+#include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
 
 template <int dim>
 Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::span<const Vec<dim>> u,
-                                  const neighbors::BondList<dim>& bonds, Real re, std::span<const Real> radius) {
+                                  const neighbors::BondList<dim>& bonds, Real re, std::span<const Real> radius,
+                                  std::span<const SymmetryPlane> symmetry) {
   const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
   const auto ii = static_cast<std::size_t>(i);
   auto radius_of = [&](Index k) { return radius.empty() ? re : radius[static_cast<std::size_t>(k)]; };
@@ -21,6 +23,16 @@ Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::spa
   bond_neighbourhood<dim>(i, x, bonds, radius_of, [&](Index, Index b) { return !broken[static_cast<std::size_t>(b)]; },
                           dxs, ws);
   bonds.for_each_bond(i, [&](Index j, Index) { dus.push_back(u[static_cast<std::size_t>(j)] - u[ii]); });
+  std::vector<MirrorPartner<dim>> mirrors;
+  mirror_partners<dim>(i, x, bonds, symmetry, radius_of,
+                       [&](Index, Index b) { return !broken[static_cast<std::size_t>(b)]; }, mirrors);
+  for (const auto& m : mirrors) {
+    Vec<dim> image = u[static_cast<std::size_t>(m.source)];
+    for (int a = 0; a < dim; ++a) image[a] *= displacement_sign(m.flips, a);
+    dxs.push_back(m.dx);
+    ws.push_back(m.w);
+    dus.push_back(image - u[ii]);
+  }
   operators::LocalFitWeights<dim> fit;
   if (!operators::quadratic_fit_weights<dim>(dxs, ws, radius_of(i), fit) &&
       !operators::linear_fit_weights<dim>(dxs, ws, fit))
@@ -48,7 +60,7 @@ Real von_mises(const Tensor<3>& s) {
 template <int dim>
 void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,
-                    std::span<const Real> radius) {
+                    std::span<const Real> radius, std::span<const SymmetryPlane> symmetry) {
   using namespace structure::field;
   const auto& xs = store.template get<ryushi::field::Position>();
   const auto& us = store.template get<ryushi::field::Displacement>();
@@ -76,7 +88,7 @@ void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& b
     const ElasticConstants* c = material[k];
     if (!c) return;
     deformed[k] = x[k] + u[k];
-    const Tensor<dim> g = displacement_gradient<dim>(i, x, u, bonds, re, radius);
+    const Tensor<dim> g = displacement_gradient<dim>(i, x, u, bonds, re, radius, symmetry);
     const Tensor<dim> e = (g + g.transpose()) / 2;
     const Tensor<3> s = hooke_stress<dim>(e, *c);
     exx[k] = e(0, 0); eyy[k] = e(1, 1); exy[k] = e(0, 1);
@@ -90,14 +102,18 @@ void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& b
 }
 
 template Tensor<2> displacement_gradient<2>(Index, std::span<const Vec<2>>, std::span<const Vec<2>>,
-                                            const neighbors::BondList<2>&, Real, std::span<const Real>);
+                                            const neighbors::BondList<2>&, Real, std::span<const Real>,
+                                            std::span<const SymmetryPlane>);
 template Tensor<3> displacement_gradient<3>(Index, std::span<const Vec<3>>, std::span<const Vec<3>>,
-                                            const neighbors::BondList<3>&, Real, std::span<const Real>);
+                                            const neighbors::BondList<3>&, Real, std::span<const Real>,
+                                            std::span<const SymmetryPlane>);
 template Tensor<3> hooke_stress<2>(const Tensor<2>&, const ElasticConstants&);
 template Tensor<3> hooke_stress<3>(const Tensor<3>&, const ElasticConstants&);
 template void recover_stress<2>(ParticleStore<2>&, const neighbors::BondList<2>&,
-                                const std::vector<const ElasticConstants*>&, Real, std::span<const Real>);
+                                const std::vector<const ElasticConstants*>&, Real, std::span<const Real>,
+                                std::span<const SymmetryPlane>);
 template void recover_stress<3>(ParticleStore<3>&, const neighbors::BondList<3>&,
-                                const std::vector<const ElasticConstants*>&, Real, std::span<const Real>);
+                                const std::vector<const ElasticConstants*>&, Real, std::span<const Real>,
+                                std::span<const SymmetryPlane>);
 
 }  // namespace ryushi::structure

@@ -16,18 +16,20 @@
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/neighbors/bond_list.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
+#include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
 
 template <int dim>
 using Tensor = Eigen::Matrix<Real, dim, dim>;
 
-/// G_i of particle i over its unbroken bonds; `radius`: per-particle re_i (empty: re).
-/// A particle whose bonds do not span dim dimensions gets G = 0.
+/// G_i of particle i over its unbroken bonds (and their images across the symmetry planes,
+/// symmetry_planes.hpp); `radius`: per-particle re_i (empty: re). A particle whose bonds do not
+/// span dim dimensions gets G = 0.
 template <int dim>
 Tensor<dim> displacement_gradient(Index i, std::span<const Vec<dim>> x, std::span<const Vec<dim>> u,
                                   const neighbors::BondList<dim>& bonds, Real re,
-                                  std::span<const Real> radius = {});
+                                  std::span<const Real> radius = {}, std::span<const SymmetryPlane> symmetry = {});
 
 /// The 3 x 3 stress of a (plane) strain by Hooke's law.
 template <int dim>
@@ -42,6 +44,6 @@ Real von_mises(const Tensor<3>& stress);
 template <int dim>
 void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,
-                    std::span<const Real> radius = {});
+                    std::span<const Real> radius = {}, std::span<const SymmetryPlane> symmetry = {});
 
 }  // namespace ryushi::structure

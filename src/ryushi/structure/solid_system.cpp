@@ -11,6 +11,7 @@
 #include "ryushi/linsolve/row_assembly.hpp"
 #include "ryushi/operators/local_fit.hpp"
 #include "ryushi/structure/bond_neighbourhood.hpp"
+#include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
 
@@ -40,6 +41,9 @@ struct LocalRows {
   /// The particles of fit and q when the cubic fit needed the extended neighbourhood
   /// (bond_neighbourhood.hpp); empty: the particle's bonds, in bond-list order.
   std::vector<Index> fit_partners;
+  /// Images of partners across the symmetry planes (symmetry_planes.hpp), after the bonds in
+  /// q and fit.
+  std::vector<MirrorPartner<dim>> mirrors;
   bool degenerate = false;           ///< a needed fit is singular
 };
 
@@ -161,7 +165,15 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     std::vector<Vec<dim>> dxs;
     std::vector<Real> ws;
     bond_neighbourhood<dim>(i, in.x, bonds, radius_of, usable, dxs, ws);
-    local[static_cast<std::size_t>(k)] = local_rows<dim>(in, i, dxs, ws, radius_of(i), radius_of, usable);
+    std::vector<MirrorPartner<dim>> mirrors;
+    mirror_partners<dim>(i, in.x, bonds, in.symmetry, radius_of, usable, mirrors);
+    for (const auto& m : mirrors) {
+      dxs.push_back(m.dx);
+      ws.push_back(m.w);
+    }
+    auto& lr = local[static_cast<std::size_t>(k)];
+    lr = local_rows<dim>(in, i, dxs, ws, radius_of(i), radius_of, usable);
+    lr.mirrors = std::move(mirrors);
   });
   for (Index k = 0; k < blocks; ++k) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
@@ -225,30 +237,36 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
       }
     }
 
-    // The terms of partner j (fit or bond entry e); w: the pair weight (for row (11)).
-    auto partner_terms = [&](Index j, std::size_t e, Real w) {
+    // The terms of partner j (fit, bond or mirror entry e) at dx from i; w: the pair weight (for
+    // row (11)); flips: the image's reflections (symmetry_planes.hpp), 0 for a real partner.
+    auto partner_terms = [&](Index j, std::size_t e, const Vec<dim>& dx, Real w, std::uint8_t flips) {
+      // Column `c` of partner j, with the image's sign.
+      auto emit_j = [&](Eigen::Index row, int c, Real value) {
+        const Real sign = c < dim ? displacement_sign(flips, c)
+                          : c < B::divergence ? rotation_sign<dim>(flips, c - dim) : Real{1};
+        emit(row, col(j, c), sign * value);
+      };
       const Vec<dim> q = lr.q[e];
-      const Vec<dim> dx = in.x[static_cast<std::size_t>(j)] - in.x[ii];
       const Real r = dx.norm();
       // (10): grad u_i = sum_j (u_j - u_i) q_j^T; D_i = sum (u_j - u_i).q, R_i = sum
       // (u_j - u_i).(-q_y, q_x) (2D) or sum q x (u_j - u_i) (3D).
       if constexpr (dim == 2) {
         const Vec<2> s(-q.y(), q.x());
         for (int a = 0; a < 2; ++a) {
-          emit(row0 + B::rotation(0), col(j, B::u(a)), -s[a]);
+          emit_j(row0 + B::rotation(0), B::u(a), -s[a]);
           emit(row0 + B::rotation(0), col(i, B::u(a)), s[a]);
         }
       } else {
         for (int c = 0; c < 3; ++c) {
           const int a = next(c, 1), bb = next(c, 2);  // (q x v)_c = q_a v_bb - q_bb v_a
-          emit(row0 + B::rotation(c), col(j, B::u(bb)), -q[a]);
+          emit_j(row0 + B::rotation(c), B::u(bb), -q[a]);
           emit(row0 + B::rotation(c), col(i, B::u(bb)), q[a]);
-          emit(row0 + B::rotation(c), col(j, B::u(a)), q[bb]);
+          emit_j(row0 + B::rotation(c), B::u(a), q[bb]);
           emit(row0 + B::rotation(c), col(i, B::u(a)), -q[bb]);
         }
       }
       for (int a = 0; a < dim; ++a) {
-        emit(row0 + B::divergence, col(j, B::u(a)), -q[a]);
+        emit_j(row0 + B::divergence, B::u(a), -q[a]);
         emit(row0 + B::divergence, col(i, B::u(a)), q[a]);
       }
 
@@ -257,7 +275,7 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
         const Real h = tscale * 2 * mu * lr.fit.gradient[e].dot(lr.normal);
         for (int a = 0; a < dim; ++a) {
           if (!free(a)) continue;
-          emit(row0 + B::u(a), col(j, B::u(a)), h);
+          emit_j(row0 + B::u(a), B::u(a), h);
           emit(row0 + B::u(a), col(i, B::u(a)), -h);
         }
         return;
@@ -269,21 +287,21 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
         for (int a = 0; a < dim; ++a) {
           if (!free(a)) continue;
           const Eigen::Index ra = row0 + B::u(a);
-          emit(ra, col(j, B::u(a)), l);
+          emit_j(ra, B::u(a), l);
           emit(ra, col(i, B::u(a)), -l);
-          emit(ra, col(j, B::divergence), lambda * g[a]);
+          emit_j(ra, B::divergence, lambda * g[a]);
           emit(ra, col(i, B::divergence), -lambda * g[a]);
           if constexpr (dim == 2) {
             // curl of the scalar R: (R_y, -R_x).
             const Real c = a == 0 ? g.y() : -g.x();
-            emit(ra, col(j, B::rotation(0)), mu * c);
+            emit_j(ra, B::rotation(0), mu * c);
             emit(ra, col(i, B::rotation(0)), -mu * c);
           } else {
             // (curl R)_a = d_p R_q - d_q R_p.
             const int p = next(a, 1), qq = next(a, 2);
-            emit(ra, col(j, B::rotation(qq)), mu * g[p]);
+            emit_j(ra, B::rotation(qq), mu * g[p]);
             emit(ra, col(i, B::rotation(qq)), -mu * g[p]);
-            emit(ra, col(j, B::rotation(p)), -mu * g[qq]);
+            emit_j(ra, B::rotation(p), -mu * g[qq]);
             emit(ra, col(i, B::rotation(p)), mu * g[qq]);
           }
         }
@@ -295,37 +313,40 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
       for (int a = 0; a < dim; ++a) {
         if (!free(a)) continue;
         const Eigen::Index ra = row0 + B::u(a);
-        emit(ra, col(j, B::u(a)), h * 2 * mu / (r * r));
+        emit_j(ra, B::u(a), h * 2 * mu / (r * r));
         emit(ra, col(i, B::u(a)), -h * 2 * mu / (r * r));
         const Real hd = h * lambda / (2 * r) * t[a];
-        emit(ra, col(j, B::divergence), hd);
+        emit_j(ra, B::divergence, hd);
         emit(ra, col(i, B::divergence), hd);
         if constexpr (dim == 2) {
           const Real s_a = a == 0 ? -t.y() : t.x();
           const Real hr = -h * mu / (2 * r) * s_a;
-          emit(ra, col(j, B::rotation(0)), hr);
+          emit_j(ra, B::rotation(0), hr);
           emit(ra, col(i, B::rotation(0)), hr);
         } else {
           // (t x R)_a = t_p R_q - t_q R_p.
           const int p = next(a, 1), qq = next(a, 2);
           const Real hr = h * mu / (2 * r);
-          emit(ra, col(j, B::rotation(qq)), hr * t[p]);
+          emit_j(ra, B::rotation(qq), hr * t[p]);
           emit(ra, col(i, B::rotation(qq)), hr * t[p]);
-          emit(ra, col(j, B::rotation(p)), -hr * t[qq]);
+          emit_j(ra, B::rotation(p), -hr * t[qq]);
           emit(ra, col(i, B::rotation(p)), -hr * t[qq]);
         }
       }
     };
+    auto dx_of = [&](Index j) { return Vec<dim>(in.x[static_cast<std::size_t>(j)] - in.x[ii]); };
     if (!lr.fit_partners.empty()) {
-      for (std::size_t e = 0; e < lr.fit_partners.size(); ++e) partner_terms(lr.fit_partners[e], e, 0);
+      for (std::size_t e = 0; e < lr.fit_partners.size(); ++e)
+        partner_terms(lr.fit_partners[e], e, dx_of(lr.fit_partners[e]), 0, 0);
     } else {
       std::size_t entry = 0;
       bonds.for_each_bond(i, [&](Index j, Index b) {
         const std::size_t e = entry++;
         if (!usable(j, b)) return;
-        const Real w = kernels::pair_weight((in.x[static_cast<std::size_t>(j)] - in.x[ii]).norm(), lr.re, radius_of(j));
-        if (w != 0) partner_terms(j, e, w);
+        const Real w = kernels::pair_weight(dx_of(j).norm(), lr.re, radius_of(j));
+        if (w != 0) partner_terms(j, e, dx_of(j), w, 0);
       });
+      for (const auto& m : lr.mirrors) partner_terms(m.source, entry++, m.dx, m.w, m.flips);
     }
     for (int a = 0; a < dim; ++a) {
       const Eigen::Index ra = row0 + B::u(a);

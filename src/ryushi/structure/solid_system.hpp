@@ -55,6 +55,11 @@
 // 1.7 in 2D) and make the beam more flexible than the quadratic rows do: +5.4 % and +2.8 % at
 // l0 = b/16 and b/32 in 2D, +11 % at b/8 in 3D.
 //
+// Symmetry planes (`symmetry`): a particle near one has, beside its bonds, the mirror images of
+// its partners (symmetry_planes.hpp) in every sum above, so its rows are those of the whole
+// mirrored body; particles on the plane get full neighbourhoods. (The extended neighbourhood of
+// the cubic fits does not include images.)
+//
 // Non-uniform spacing: with per-particle radii re_i (`radius`), a bond uses re_ij =
 // (re_i + re_j)/2 in w (symmetric pair weights); n0 is the same for every particle (w is
 // scale-free, so n0 depends only on re_i / l_i).
@@ -69,6 +74,7 @@
 
 #include "ryushi/linsolve/sparse_matrix.hpp"
 #include "ryushi/neighbors/bond_list.hpp"
+#include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
 
@@ -122,6 +128,9 @@ struct SolidSystemInput {
   Real n0 = 0;                            ///< of the reference lattice at re
   RotationDivergenceForm form = RotationDivergenceForm::quadratic;
   SurfaceTreatment surface = SurfaceTreatment::springs;
+  /// Planes of mirror symmetry (distinct axes; symmetry_planes.hpp): the particles near one
+  /// also see their partners' images. The caller prescribes u_axis = 0 on the plane's particles.
+  std::vector<SymmetryPlane> symmetry;
   int surface_fit_order = 2;  ///< fits of the traction and fit rows: 2 (quadratic) or 3 (cubic; see above)
 };
 

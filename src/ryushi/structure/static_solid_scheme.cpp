@@ -150,6 +150,7 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   in.n0 = ctx.laplacian.lattice.n0;
   in.form = form_of(spec_.static_solid.gradient);
   in.surface_fit_order = spec_.static_solid.surface_fit == "quadratic" ? 2 : 3;
+  in.symmetry = loads.symmetry;
   const SolidSystem sys = assemble_solid_system<dim>(in);
   stats_["assembly_seconds"] = seconds_since(t0);
 
@@ -202,7 +203,7 @@ void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
     else for (int c = 0; c < 3; ++c) rot[i][c] = v[o + B::rotation(c)];
     div[i] = v[o + B::divergence];
   }
-  recover_stress<dim>(store, bonds, material, re, radius);
+  recover_stress<dim>(store, bonds, material, re, radius, loads.symmetry);
 
   stats_["unknowns"] = static_cast<double>(sys.matrix.rows());
   stats_["non_zeros"] = static_cast<double>(sys.matrix.nonZeros());

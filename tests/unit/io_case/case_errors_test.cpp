@@ -167,7 +167,7 @@ TEST(CaseErrors, LatticeKey) {
 TEST(CaseErrors, BoundaryAndProbeRegistry) {
   const auto bc = small_case + "\n[boundary.inflow]\ntype = \"inlet\"\nregion = { bodies = [\"water\"] }\n";
   expect_error(bc, "type = \"inlet\"", "boundary.inflow.type",
-               "'inlet' is not allowed (expected one of initial_velocity, displacement, traction, motion)");
+               "'inlet' is not allowed (expected one of initial_velocity, displacement, traction, symmetry, motion)");
   const auto value = small_case + "\n[boundary.v]\ntype = \"initial_velocity\"\nregion = { bodies = [\"water\"] }\n";
   expect_error(value, "[boundary.v]", "boundary.v.value", "missing required key");
   const auto units = value + "value = [\"1 m\", 0]\n";

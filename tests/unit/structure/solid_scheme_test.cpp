@@ -36,6 +36,15 @@ shape = { type = "rectangle", min = [0.0, 0.0], max = [1.0, 0.6] }
 )" + boundaries;
 }
 
+/// A traction 1 MPa along +x on the block's face x = 1.
+const std::string pull_right = R"(
+[boundary.pull]
+type = "traction"
+normal = [1.0, 0.0]
+value = [1.0e6, 0.0]
+region = { shape = { type = "rectangle", min = [0.95, -0.05], max = [1.05, 0.65] } }
+)";
+
 io::RunSummary run_case(const std::string& text, const std::string& name) {
   const auto spec = io::parse_case(text, name + ".toml", {});
   auto sim = cases::make_simulation(spec);
@@ -95,12 +104,7 @@ TEST(StaticSolidScheme, SummaryHasSolverStatistics) {
 [boundary.left]
 type = "displacement"
 region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65] } }
-[boundary.pull]
-type = "traction"
-normal = [1.0, 0.0]
-value = [1.0e6, 0.0]
-region = { shape = { type = "rectangle", min = [0.95, -0.05], max = [1.05, 0.65] } }
-)";
+)" + pull_right;
   const auto s = run_case(block_case(bc), "stats");
   EXPECT_EQ(s.statistics.at("unknowns"), 11 * 7 * 4);
   EXPECT_GT(s.statistics.at("non_zeros"), 0);
@@ -134,6 +138,40 @@ region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65
     const std::string what = e.what();
     EXPECT_NE(what.find("bad_fit.toml"), std::string::npos) << what;
     EXPECT_NE(what.find("surface_fit"), std::string::npos) << what;
+  }
+}
+
+/// [boundary] type = "symmetry": a quarter block held by two symmetry planes solves (they stop
+/// the rigid motions); a normal off the axes, a particle beyond the plane, a particle on it left
+/// out of the region and two planes on one axis are input errors naming the file and boundary.
+TEST(StaticSolidScheme, SymmetryPlanesAreReadAndChecked) {
+  auto plane = [](const std::string& name, const std::string& normal, const std::string& lo, const std::string& hi) {
+    return "[boundary." + name + "]\ntype = \"symmetry\"\nnormal = " + normal +
+           "\nregion = { shape = { type = \"rectangle\", min = " + lo + ", max = " + hi + " } }\n";
+  };
+  const std::string sym_x = plane("sym_x", "[-1.0, 0.0]", "[-0.05, -0.05]", "[0.05, 0.65]");
+  const std::string sym_y = plane("sym_y", "[0.0, -1.0]", "[-0.05, -0.05]", "[1.05, 0.05]");
+  const std::string pull = pull_right;
+  const auto s = run_case(block_case(sym_x + sym_y + pull), "symmetry");
+  EXPECT_LT(s.statistics.at("residual"), 1e-10);
+  EXPECT_EQ(s.statistics.at("boundary_particles.sym_x"), 7);
+  EXPECT_EQ(s.statistics.at("boundary_particles.sym_y"), 11);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {plane("sym_x", "[-1.0, 0.5]", "[-0.05, -0.05]", "[0.05, 0.65]") + sym_y + pull, "coordinate axis"},
+      {plane("sym_x", "[1.0, 0.0]", "[-0.05, -0.05]", "[0.05, 0.65]") + sym_y + pull, "beyond the plane"},
+      {plane("sym_x", "[-1.0, 0.0]", "[-0.05, 0.25]", "[0.05, 0.65]") + sym_y + pull, "does not select it"},
+      {plane("sym_x", "[-1.0, 0.0]", "[-0.05, -0.05]", "[0.15, 0.65]") + sym_y + pull, "off one plane"},
+      {sym_x + plane("sym_x2", "[-1.0, 0.0]", "[-0.05, -0.05]", "[0.05, 0.65]") + sym_y + pull, "same axis"}};
+  for (const auto& [boundaries, expected] : bad) {
+    try {
+      run_case(block_case(boundaries), "bad_symmetry");
+      FAIL() << expected << ": no error";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("bad_symmetry.toml"), std::string::npos) << what;
+      EXPECT_NE(what.find("sym_x"), std::string::npos) << what;
+      EXPECT_NE(what.find(expected), std::string::npos) << what;
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/SparseLU>
 
+#include "lattice_box.hpp"
 #include "ryushi/kernels/lattice_constants.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/solid_system.hpp"
@@ -24,17 +25,12 @@ struct Block {
 template <int dim>
 Block<dim> make_block(int n, Real re_over_l0, ElasticConstants c) {
   Block<dim> b;
-  for (int k = 0; k < (dim == 3 ? n : 1); ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        Vec<dim> p;
-        p[0] = i; p[1] = j;
-        if constexpr (dim == 3) p[2] = k;
-        b.x.push_back(p);
-        bool inner = true;
-        for (int a = 0; a < dim; ++a) inner = inner && p[a] >= re_over_l0 && p[a] <= n - 1 - re_over_l0;
-        if (inner) b.interior.push_back(static_cast<Index>(b.x.size() - 1));
-      }
+  b.x = test::lattice_box<dim>(0, n - 1);
+  for (std::size_t k = 0; k < b.x.size(); ++k) {
+    bool inner = true;
+    for (int a = 0; a < dim; ++a) inner = inner && b.x[k][a] >= re_over_l0 && b.x[k][a] <= n - 1 - re_over_l0;
+    if (inner) b.interior.push_back(static_cast<Index>(k));
+  }
   b.bonds = neighbors::BondList<dim>::from_positions(b.x, re_over_l0);
   b.in = homogeneous_solid_input<dim>(b.x, b.bonds, c.mu, c.lambda, re_over_l0,
                                      kernels::lattice_constants<dim>(re_over_l0, 1.0).n0);

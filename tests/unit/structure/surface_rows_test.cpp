@@ -8,6 +8,7 @@
 #include <array>
 
 #include "cantilever_fixture.hpp"
+#include "lattice_box.hpp"
 #include "ryushi/kernels/lattice_constants.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/solid_system.hpp"
@@ -110,15 +111,7 @@ Block<dim> make_block(int n, Real re) {
   b.n = n;
   b.re = re;
   b.c = elastic_constants<dim>(2.0, 0.3, true);
-  for (int k = 0; k < (dim == 3 ? n : 1); ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        Vec<dim> p;
-        p[0] = i;
-        p[1] = j;
-        if constexpr (dim == 3) p[2] = k;
-        b.x.push_back(p);
-      }
+  b.x = test::lattice_box<dim>(0, n - 1);
   b.bonds = neighbors::BondList<dim>::from_positions(b.x, re);
   b.in = homogeneous_solid_input<dim>(b.x, b.bonds, b.c.mu, b.c.lambda, re, kernels::lattice_constants<dim>(re, 1.0).n0);
   b.in.surface = SurfaceTreatment::traction;
