@@ -180,8 +180,20 @@ Spec read_typed_entry(const std::string& name, TableReader& t, const CaseSpec& s
   return e;
 }
 
+/// The solver a boundary type acts with ("" for any): a boundary the case's solver would
+/// ignore is an error, not a silent no-op.
+std::string solver_of_boundary(const std::string& type) {
+  if (type == "displacement" || type == "traction" || type == "symmetry") return "static_solid";
+  if (type == "motion") return "mps_fluid";
+  return "";
+}
+
 BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec) {
   BoundarySpec b = read_typed_entry<BoundarySpec>(name, t, spec, boundary_types());
+  if (const std::string solver = solver_of_boundary(b.type); !solver.empty() && solver != spec.simulation.solver)
+    throw InputError(fmt::format("{}: boundary '{}' of type '{}' acts only with solver '{}' (the case's "
+                                 "simulation.solver is '{}')", b.source.where(), name, b.type, solver,
+                                 spec.simulation.solver));
   // A `file` (the table of a "motion") is relative to the case file's folder, like csv_file.
   if (auto f = b.options.find("file"); f != b.options.end() && !f->second.empty()) {
     const std::filesystem::path p(f->second), base = std::filesystem::path(spec.file).parent_path();

@@ -164,6 +164,16 @@ TEST(CaseErrors, LatticeKey) {
   EXPECT_EQ(error_of(hex), "");
 }
 
+/// A boundary the case's solver would ignore is an error naming it and the solver it needs.
+TEST(CaseErrors, BoundaryForAnotherSolver) {
+  const auto bc = small_case + "\n[boundary.sym]\ntype = \"symmetry\"\nnormal = [-1.0, 0.0]\n"
+                               "region = { bodies = [\"water\"] }\n";
+  const std::string e = error_of(bc);
+  EXPECT_EQ(e.substr(0, fmt::format("case.toml:{}:", line_of(bc, "[boundary.sym]")).size()),
+            fmt::format("case.toml:{}:", line_of(bc, "[boundary.sym]"))) << e;
+  EXPECT_NE(e.find("boundary 'sym' of type 'symmetry' acts only with solver 'static_solid'"), std::string::npos) << e;
+}
+
 TEST(CaseErrors, BoundaryAndProbeRegistry) {
   const auto bc = small_case + "\n[boundary.inflow]\ntype = \"inlet\"\nregion = { bodies = [\"water\"] }\n";
   expect_error(bc, "type = \"inlet\"", "boundary.inflow.type",
