@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ryushi/fluid/wall_motion.hpp"
+
 namespace ryushi::cases {
 namespace {
 
@@ -67,17 +69,29 @@ SurfaceElevationProbe<dim>::SurfaceElevationProbe(const io::ProbeSpec& spec, con
       l0_(setup.l0) {
   if (!(width_ > 0))
     throw InputError(fmt::format("{}: key 'width' must be > 0 (got {})", probe_where(spec), width_));
+  const auto follow = spec.options.find("follow");
+  if (follow == spec.options.end() || follow->second.empty()) return;
+  if (setup.spec)
+    for (const auto& m : fluid::wall_motions<dim>(*setup.spec))
+      if (m.name == follow->second) {
+        follow_ = m.law;
+        follow_direction_ = m.direction;
+      }
+  if (!follow_)
+    throw InputError(fmt::format("{}: key 'follow': no [boundary.{}] of type \"motion\" in the case",
+                                 probe_where(spec), follow->second));
 }
 
 template <int dim>
-double SurfaceElevationProbe<dim>::elevation(const ParticleStore<dim>& particles) const {
+double SurfaceElevationProbe<dim>::elevation(const ParticleStore<dim>& particles, Real time) const {
+  const Vec<dim> point = follow_ ? Vec<dim>(point_ + follow_->displacement(time) * follow_direction_) : point_;
   const auto& x = particles.template get<field::Position>();
   const auto& kind = particles.template get<field::ParticleKind>();
   double top = -std::numeric_limits<double>::infinity();
   for (Index i : region_.select(particles)) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) continue;
-    const Vec<dim> d = x[k] - point_;
+    const Vec<dim> d = x[k] - point;
     if ((d - d.dot(up_) * up_).norm() <= width_) top = std::max(top, x[k].dot(up_));
   }
   return std::isfinite(top) ? top + 0.5 * l0_ : nan;

@@ -11,7 +11,9 @@
 //       e = -g/|g| the vertical (the last axis when gravity is zero): the top of the highest
 //       fluid particle in the vertical band of half-width b through p (the particle fills l0
 //       around its centre, so a resting layer of N rows on a floor at 0 gives eta = N l0);
-//       p's vertical component does not matter.
+//       p's vertical component does not matter. With `follow` = the name of a [boundary] of
+//       type "motion", p moves with that boundary, p(t) = p + d(t) e (a probe at the wall of a
+//       shaken tank).
 //   "surge_front"  (direction d):
 //       Z = max over the region's fluid particles j of (x_j . d/|d|) + l0/2   [m]
 //       (the leading edge of the front; a region of a thin layer near the floor gives the
@@ -19,7 +21,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "ryushi/case/probe.hpp"
+#include "ryushi/fluid/motion_law.hpp"
 #include "ryushi/geometry/region.hpp"
 
 namespace ryushi::cases {
@@ -49,9 +54,9 @@ class SurfaceElevationProbe final : public Probe<dim> {
   SurfaceElevationProbe(const io::ProbeSpec& spec, const ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"elevation"}; }
-  std::vector<double> sample(const Context<dim>& ctx) override { return {elevation(ctx.particles)}; }
-  /// Free-surface elevation (m, along up()); NaN when no fluid particle is in the band.
-  double elevation(const ParticleStore<dim>& particles) const;
+  std::vector<double> sample(const Context<dim>& ctx) override { return {elevation(ctx.particles, ctx.time)}; }
+  /// Free-surface elevation (m, along up()) at time t; NaN when no fluid particle is in the band.
+  double elevation(const ParticleStore<dim>& particles, Real time = 0) const;
   const Vec<dim>& up() const { return up_; }
 
  private:
@@ -61,6 +66,8 @@ class SurfaceElevationProbe final : public Probe<dim> {
   Vec<dim> up_;
   Real width_;
   Real l0_;
+  std::optional<fluid::MotionLaw> follow_;  ///< the followed boundary's d(t)
+  Vec<dim> follow_direction_ = Vec<dim>::Zero();
 };
 
 template <int dim>

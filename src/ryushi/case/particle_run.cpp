@@ -62,7 +62,7 @@ ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec) : spec_(spec), ctx_([&] 
 }()) {
   scheme_ = make_scheme<dim>(spec_);
   const auto ids = geometry::body_ids(spec_);
-  const ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity};
+  const ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity, &spec_};
   for (const auto& p : spec_.probes) probes_.push_back(make_probe<dim>(p, setup));
 }
 

@@ -24,6 +24,7 @@ struct ProbeSetup {
   std::map<std::string, int> body_ids;  ///< body name -> id (geometry::body_ids)
   Real l0 = 0;                          ///< m, simulation.particle_spacing
   io::Point gravity;                    ///< m/s^2; the vertical of surface_elevation is -gravity
+  const io::CaseSpec* spec = nullptr;   ///< the case (motion boundaries a probe may follow)
 };
 
 template <int dim>

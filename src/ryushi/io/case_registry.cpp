@@ -71,7 +71,8 @@ const std::vector<TypeSchema>& probe_types() {
       // point, free-surface elevation on a vertical line, surge-front position, wall force.
       {"pressure", {{"point", V::vector, dims::length, true, {}, ""}, {"radius", V::number, dims::length, true, {}, ""}}},
       {"surface_elevation",
-       {{"point", V::vector, dims::length, true, {}, ""}, {"width", V::number, dims::length, false, {}, ""}}},
+       {{"point", V::vector, dims::length, true, {}, ""}, {"width", V::number, dims::length, false, {}, ""},
+        {"follow", V::string, dims::none, false, {}, ""}}},
       {"surge_front", {{"direction", V::vector, dims::none, true, {}, ""}}},
       {"wall_force", {}},
   };

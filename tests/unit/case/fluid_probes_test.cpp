@@ -83,6 +83,35 @@ TEST(SurfaceElevationProbe, TopOfTheHighestFluidParticleInTheBand) {
             std::string::npos);
 }
 
+/// `follow`: the band moves with a motion boundary, p(t) = p + A sin(omega t) e (here A = 0.2,
+/// omega = pi/2: columns 3, 5 and 1 at t = 0, 1, 3); an unknown boundary names the key.
+TEST(SurfaceElevationProbe, FollowsAMotionBoundary) {
+  const auto s = staircase();
+  io::CaseSpec spec;
+  spec.simulation.dimension = 2;
+  spec.simulation.particle_spacing = 0.1;
+  spec.simulation.end_time = 4;
+  io::BoundarySpec shake;
+  shake.name = "shake";
+  shake.type = "motion";
+  shake.options["law"] = "harmonic";
+  shake.values["direction"] = {1, 0};
+  shake.values["amplitude"] = {0.2};
+  shake.values["angular_frequency"] = {std::acos(-1.0) / 2};
+  spec.boundaries.push_back(shake);
+  ProbeSetup setup = setup2;
+  setup.spec = &spec;
+  auto probe = probe_spec("surface_elevation", {Kind::fluid}, {{"point", {0.35, 0.0}}, {"width", {0.04}}});
+  probe.options["follow"] = "shake";
+  const SurfaceElevationProbe<2> p(probe, setup);
+  EXPECT_NEAR(p.elevation(s, 0.0), 0.8, 1e-12);
+  EXPECT_NEAR(p.elevation(s, 1.0), 1.0, 1e-12);
+  EXPECT_NEAR(p.elevation(s, 3.0), 0.6, 1e-12);
+  probe.options["follow"] = "tank";
+  const std::string m = message_of([&] { SurfaceElevationProbe<2>(probe, setup); });
+  EXPECT_NE(m.find("key 'follow': no [boundary.tank] of type \"motion\""), std::string::npos) << m;
+}
+
 TEST(SurfaceElevationProbe, VerticalIsOppositeGravity) {
   // Gravity along -x: "up" is +x, the band is a horizontal strip around y = 0.75: rows 7 (y =
   // 0.75) are in columns 3..9; the farthest fluid centre along +x is 0.95 -> 1.0.
