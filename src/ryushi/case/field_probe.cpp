@@ -35,7 +35,14 @@ double value_at(const FieldArray& f, Index i, int c) {
 template <int dim>
 FieldProbe<dim>::FieldProbe(const io::ProbeSpec& spec, const std::map<std::string, int>& body_ids, Real tolerance)
     : name_(spec.name), field_(spec.field), statistic_(parse_statistic(spec)),
-      region_(spec.region, body_ids, tolerance), source_(spec.source) {}
+      region_(spec.region, body_ids, tolerance), source_(spec.source) {
+  const auto c = spec.options.find("component");
+  if (c == spec.options.end() || c->second.empty() || c->second == "magnitude") return;
+  component_ = c->second == "x" ? 0 : c->second == "y" ? 1 : 2;
+  if (component_ >= dim)
+    throw InputError(fmt::format("{}: probe '{}': key 'component': '{}' in a {}D case", spec.source.where(), spec.name,
+                                 c->second, dim));
+}
 
 template <int dim>
 double FieldProbe<dim>::sample(const ParticleStore<dim>& particles) const {
@@ -48,12 +55,15 @@ double FieldProbe<dim>::sample(const ParticleStore<dim>& particles) const {
     throw InputError(fmt::format("{}: probe '{}': no field '{}' in this run (fields: {})", source_.where(),
                                  name_, field_, known));
   }
+  if (component_ >= field->components())
+    throw InputError(fmt::format("{}: probe '{}': key 'component': field '{}' has {} component(s)", source_.where(),
+                                 name_, field_, field->components()));
   const auto selected = region_.select(particles);
   double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (Index i : selected) {
     double v = 0;
-    if (field->components() == 1) {
-      v = value_at(*field, i, 0);
+    if (field->components() == 1 || component_ >= 0) {
+      v = value_at(*field, i, component_ >= 0 ? component_ : 0);
     } else {
       for (int c = 0; c < field->components(); ++c) v += value_at(*field, i, c) * value_at(*field, i, c);
       v = std::sqrt(v);

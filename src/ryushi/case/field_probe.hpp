@@ -1,7 +1,8 @@
 #pragma once
 // Probe "field": a statistic (mean, min, max, sum, count) of one particle field over a region,
 // sampled into probes/NAME.csv (columns: time, value) at the probe cadence (probe.hpp). Vector
-// fields are reduced to their magnitude. The region is evaluated at each sample, so moving
+// fields are reduced to their magnitude, or to one component (`component` = "x", "y", "z": e.g.
+// the mean x of a body's positions, its centre of mass when the particles have equal mass). The region is evaluated at each sample, so moving
 // particles are followed.
 #include <string>
 
@@ -28,6 +29,7 @@ class FieldProbe final : public Probe<dim> {
  private:
   std::string name_;
   std::string field_;
+  int component_ = -1;  ///< -1: the magnitude of a vector field
   Statistic statistic_;
   geometry::Region<dim> region_;
   io::SourceRef source_;

@@ -66,7 +66,8 @@ const std::vector<TypeSchema>& probe_types() {
       {"field",
        {{"field", V::string, dims::none, true, {}, ""},
         {"statistic", V::string, dims::none, false, {"mean", "min", "max", "sum", "count"},
-         "mean"}}},
+         "mean"},
+        {"component", V::string, dims::none, false, {"magnitude", "x", "y", "z"}, "magnitude"}}},
       // Fluid probes (case/fluid_probes.hpp, case/wall_force_probe.hpp): mean pressure near a
       // point, free-surface elevation on a vertical line, surge-front position, wall force.
       {"pressure", {{"point", V::vector, dims::length, true, {}, ""}, {"radius", V::number, dims::length, true, {}, ""}}},
