@@ -1,12 +1,11 @@
 // Solver "static_solid" through a case file: patch test, rigid-motion errors.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <sstream>
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/case_reader.hpp"
+#include "unit/structure/run_case.hpp"
 
 namespace ryushi::structure {
 namespace {
@@ -45,16 +44,7 @@ value = [1.0e6, 0.0]
 region = { shape = { type = "rectangle", min = [0.95, -0.05], max = [1.05, 0.65] } }
 )";
 
-io::RunSummary run_case(const std::string& text, const std::string& name) {
-  const auto spec = io::parse_case(text, name + ".toml", {});
-  auto sim = cases::make_simulation(spec);
-  std::ostringstream log;
-  cases::RunOptions options;
-  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_structure_" + name);
-  options.progress = false;
-  options.log = &log;
-  return sim->run(options).summary;
-}
+using test::run_case;
 
 TEST(StaticSolidScheme, UnheldBodyIsAnInputErrorNamingIt) {
   try {

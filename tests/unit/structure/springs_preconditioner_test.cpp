@@ -3,14 +3,13 @@
 // the direct solver's answer; [static_solid] amg_preconditioner is read and checked.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/case_reader.hpp"
+#include "unit/structure/run_case.hpp"
 #include "ryushi/kernels/lattice_constants.hpp"
 #include "ryushi/linsolve/hypre_amg.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
@@ -192,16 +191,7 @@ region = { shape = { type = "box", min = [0.65, -0.05, -0.05], max = [0.75, 0.35
 )";
 }
 
-io::RunSummary run_case(const std::string& text, const std::string& name) {
-  const auto spec = io::parse_case(text, name + ".toml", {});
-  auto sim = cases::make_simulation(spec);
-  std::ostringstream log;
-  cases::RunOptions options;
-  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_springs_" + name);
-  options.progress = false;
-  options.log = &log;
-  return sim->run(options).summary;
-}
+using test::run_case;
 
 TEST(SpringsPreconditionerKey, IsReadWithAutoAsDefault) {
   EXPECT_EQ(io::parse_case(block_case(""), "a.toml", {}).static_solid.amg_preconditioner, "auto");

@@ -1,0 +1,27 @@
+// Runs a static-solid case text through the whole simulation (parse, build, solve, write) for
+// the structure tests.
+#pragma once
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "ryushi/case/simulation.hpp"
+#include "ryushi/io/case_reader.hpp"
+
+namespace ryushi::structure::test {
+
+/// Runs TEXT as NAME.toml, quietly, into the temporary directory ryushi_structure_NAME; returns
+/// the run summary. Case errors propagate (InputError names NAME.toml).
+inline io::RunSummary run_case(const std::string& text, const std::string& name) {
+  const auto spec = io::parse_case(text, name + ".toml", {});
+  auto sim = cases::make_simulation(spec);
+  std::ostringstream log;
+  cases::RunOptions options;
+  options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_structure_" + name);
+  options.progress = false;
+  options.log = &log;
+  return sim->run(options).summary;
+}
+
+}  // namespace ryushi::structure::test
