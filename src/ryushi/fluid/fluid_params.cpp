@@ -34,6 +34,7 @@ MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec) {
   p.pressure_source = f.pressure_source;
   p.pressure_gradient = f.pressure_gradient;
   p.relaxation = f.relaxation;
+  p.relaxation_time = f.relaxation_time;
   p.source_relaxation = f.source_relaxation;
   p.compressibility = f.compressibility;
   p.clamp_negative_pressure = f.clamp_negative_pressure;

@@ -2,6 +2,7 @@
 // MpsFluidParams: the validated settings of the semi-implicit MPS fluid (solver "mps_fluid"),
 // gathered once from the case: the fluid's material, gravity, the [mps] radii and threshold and
 // the [mps_fluid] table. Every stage of the step reads the part it needs.
+#include <algorithm>
 #include <string>
 
 #include "ryushi/io/case_spec.hpp"
@@ -16,7 +17,10 @@ struct MpsFluidParams {
   Vec<dim> gravity = Vec<dim>::Zero();  ///< m/s^2
   Real beta = 0.97;             ///< free surface where n_i < beta n0
   std::string pressure_source = "number_density";
-  Real relaxation = 0.05;       ///< gamma of the mixed source
+  Real relaxation = 0.05;       ///< gamma of the mixed source (per step; see relaxation_time)
+  /// s; > 0: the mixed source's gamma is dt / relaxation_time (at most 1) each step, so the
+  /// density error relaxes at the rate 1/relaxation_time whatever the step (0: gamma = relaxation)
+  Real relaxation_time = 0;
   Real source_relaxation = 0.2; ///< factor on the number_density source (1 = Koshizuka & Oka 1996)
   Real compressibility = 0;     ///< Pa^-1
   bool clamp_negative_pressure = true;
@@ -43,6 +47,13 @@ struct MpsFluidParams {
   Real end_time = 0;            ///< s: the last step is shortened to land on it
   linsolve::SolverParams solver; ///< pressure solve (type, tolerance, max_iterations)
 };
+
+/// gamma of the mixed source for a step of length dt: dt / relaxation_time (at most 1) when
+/// relaxation_time is set, the fixed per-step relaxation otherwise.
+template <int dim>
+Real relaxation_per_step(const MpsFluidParams<dim>& p, Real dt) {
+  return p.relaxation_time > 0 ? std::min<Real>(1, dt / p.relaxation_time) : p.relaxation;
+}
 
 /// The fluid settings of a case. InputError (naming the file and key) when the case has no
 /// fluid body, a fluid body's material is not a "fluid", or fluid bodies use materials of

@@ -47,6 +47,7 @@ class MixedSource final : public PressureSource<dim> {
     const Real re = ctx.gradient.re;
     const Real div_scale = Real(dim) / ctx.gradient.lattice.n0;
     const Real rho = params.density;
+    const Real gamma = relaxation_per_step(params, dt);
     parallel_for(store.local_count(), [&](Index i) {
       const auto k = static_cast<std::size_t>(i);
       if (!has_pressure(kind[k])) {
@@ -59,7 +60,7 @@ class MixedSource final : public PressureSource<dim> {
                                                    const auto l = static_cast<std::size_t>(j);
                                                    if (has_pressure(kind[l])) div += (u[l] - u[k]).dot(dx) * (w / r2);
                                                  });
-      b[k] = -rho / dt * div_scale * div + params.relaxation * rho / (dt * dt) * density_deviation(ctx, i);
+      b[k] = -rho / dt * div_scale * div + gamma * rho / (dt * dt) * density_deviation(ctx, i);
     });
   }
 };

@@ -1,5 +1,6 @@
 #include "ryushi/io/case_reader.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -104,6 +105,12 @@ MpsFluidSpec read_mps_fluid(TableReader& t) {
   s.pressure_gradient = t.optional_choice("pressure_gradient", {"minimum", "symmetric", "symmetric_corrected"}, s.pressure_gradient);
   s.relaxation = t.optional_quantity("relaxation", dims::none, s.relaxation);
   t.check(s.relaxation >= 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in [0, 1] (got {})", s.relaxation));
+  if (t.has("relaxation_time")) {
+    if (t.has("relaxation")) t.fail("relaxation_time", "give either relaxation (per step) or relaxation_time, not both");
+    s.relaxation_time = t.optional_quantity("relaxation_time", dims::time, s.relaxation_time);
+    t.check(s.relaxation_time > 0 && std::isfinite(s.relaxation_time), "relaxation_time",
+            fmt::format("must be a time > 0 (got {} s)", s.relaxation_time));
+  }
   s.source_relaxation = t.optional_quantity("source_relaxation", dims::none, s.source_relaxation);
   t.check(s.source_relaxation > 0 && s.source_relaxation <= 1, "source_relaxation",
           fmt::format("must be in (0, 1] (got {})", s.source_relaxation));

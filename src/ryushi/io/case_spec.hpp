@@ -158,6 +158,7 @@ struct MpsFluidSpec {
   std::string pressure_source = "number_density";  ///< "number_density" or "mixed"
   std::string pressure_gradient = "minimum";  ///< "minimum" or "symmetric"
   Real relaxation = 0.05;          ///< gamma of the mixed source, [0, 1]
+  Real relaxation_time = 0;        ///< s; > 0: gamma = min(1, dt / relaxation_time) instead
   Real source_relaxation = 0.2;    ///< factor on the number_density source, (0, 1]
   Real compressibility = 0;        ///< Pa^-1: alpha rho/dt^2 added to the PPE diagonal
   bool clamp_negative_pressure = true;  ///< negative solved pressures set to 0

@@ -1,7 +1,14 @@
 // The pressure Poisson matrix against its exact rows on a lattice, and the sources.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "unit/fluid/fluid_test_support.hpp"
+#include "unit/fluid/water_tank_case.hpp"
+#include "ryushi/core/error.hpp"
+#include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/pressure_source.hpp"
 #include "ryushi/kernels/weight.hpp"
@@ -140,6 +147,63 @@ TEST(PressureSource, MixedSourceOfALinearVelocityField) {
   const Index i = 6 * 12 + 6;
   EXPECT_NEAR(b[i], -1000 / dt * 0.3, 1e-9 * 300);
   EXPECT_THROW(make_pressure_source<2>("magic"), InputError);
+}
+
+TEST(PressureSource, MixedSourceRelaxationTimeIsGammaDtOverTau) {
+  // A compressed particle at rest: the mixed source is gamma rho/dt^2 (n - n0)/n0 alone.
+  auto ctx = test::lattice_context(12, 12, 0.01);
+  auto& x = ctx.particles.get<field::Position>();
+  const Index i = 6 * 12 + 6;
+  x[i + 1].x() -= 0.002;
+  ctx.update_neighbors();
+  number_density(ctx);
+  const Real n = ctx.particles.get<field::NumberDensity>()[i];
+  const Real n0 = ctx.number_density.lattice.n0;
+  ASSERT_GT(n, n0);
+  const auto source = make_pressure_source<2>("mixed");
+  auto b_at = [&](Real gamma, Real tau, Real dt) {
+    auto params = test::water();
+    params.relaxation = gamma;
+    params.relaxation_time = tau;
+    std::vector<Real> b(ctx.particles.local_count(), 0.0);
+    source->compute(ctx, params, dt, b);
+    return b[i];
+  };
+  const Real per_step = 1000 * (n - n0) / n0;  // rho (n - n0)/n0
+  // relaxation_time 20 ms: gamma = dt / 0.02, whatever `relaxation` says.
+  EXPECT_NEAR(b_at(0.3, 0.02, 1e-3), 0.05 * per_step / 1e-6, 1e-9 * std::abs(per_step / 1e-6));
+  EXPECT_NEAR(b_at(0.3, 0.02, 2e-3), 0.1 * per_step / 4e-6, 1e-9 * std::abs(per_step / 4e-6));
+  // the same as relaxation = dt / tau given per step
+  EXPECT_NEAR(b_at(0.3, 0.02, 2e-3), b_at(0.1, 0, 2e-3), 1e-12 * std::abs(b_at(0.1, 0, 2e-3)));
+  // a step longer than the relaxation time: gamma = 1, not more
+  EXPECT_NEAR(b_at(0.3, 1e-3, 4e-3), per_step / 16e-6, 1e-9 * std::abs(per_step / 16e-6));
+  // unset (0): the per-step relaxation
+  EXPECT_NEAR(b_at(0.05, 0, 1e-3), 0.05 * per_step / 1e-6, 1e-9 * std::abs(per_step / 1e-6));
+}
+
+TEST(PressureSource, RelaxationTimeCaseKey) {
+  auto read = [](const std::string& mps_fluid, const std::string& name) {
+    ryushi::test::WaterTank t;
+    t.tables = "[mps_fluid]\npressure_source = \"mixed\"\n" + mps_fluid;
+    return fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), name, {}));
+  };
+  EXPECT_DOUBLE_EQ(read("relaxation_time = \"25 ms\"\n", "tau.toml").relaxation_time, 0.025);
+  EXPECT_EQ(read("", "default.toml").relaxation_time, 0.0);
+  EXPECT_EQ(read("", "default.toml").relaxation, 0.05);
+  for (const auto& [text, what] : std::vector<std::pair<std::string, std::string>>{
+           {"relaxation = 0.05\nrelaxation_time = \"20 ms\"\n", "not both"},
+           {"relaxation_time = \"-1 s\"\n", "must be a time > 0"},
+           {"relaxation_time = \"20 m\"\n", "relaxation_time"}}) {
+    try {
+      read(text, "bad_tau.toml");
+      FAIL() << "expected InputError for " << text;
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("bad_tau.toml"), std::string::npos) << message;
+      EXPECT_NE(message.find("mps_fluid.relaxation_time"), std::string::npos) << message;
+      EXPECT_NE(message.find(what), std::string::npos) << message;
+    }
+  }
 }
 
 TEST(PressurePoisson, ReassemblyIntoAUsedSystemEqualsAFreshOne) {
