@@ -7,7 +7,9 @@
 //           steps (timed, default 3), warmup (untimed steps first, default 3), threads,
 //           re_laplacian (l0), strong_threshold, aggressive_levels, drop_tolerance,
 //           coarsening (hmis | pmis), interpolation_max, smoother (sgs | fb: forward down,
-//           backward up), setup_reuse (BoomerAMG, SolverParams::amg_*), reorder_interval, eigen_threads (threads of Eigen's own parallel loops), header
+//           backward up), setup_reuse (BoomerAMG, SolverParams::amg_*), reorder_interval,
+//           eigen_threads (threads of Eigen's own parallel loops), stat (median | mean: of the
+//           timed steps, for every *_ms column), header
 //   columns: dim,particles,fluid,unknowns,solver,threads,steps,l0,init_s,neighbors_ms,
 //            explicit_ms,density_ms,assembly_ms,setup_ms,solve_ms,correction_ms,step_ms,
 //            iterations_mean,iterations_max,cpu_step_ms,peak_mib
@@ -60,6 +62,12 @@ Index fluid_count(const ParticleStore<dim>& s) {
   Index n = 0;
   for (const Kind k : s.template get<field::ParticleKind>()) n += k == Kind::fluid ? 1 : 0;
   return n;
+}
+
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (const double x : v) sum += x;
+  return v.empty() ? 0 : sum / static_cast<double>(v.size());
 }
 
 double median(std::vector<double> v) {
@@ -140,18 +148,22 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
     step_ms.push_back(total);
     iterations.push_back(scheme.last_solve().iterations);
   }
+  // stat=mean: means over the timed steps instead of medians (the cost of a hierarchy kept for
+  // several steps, setup_reuse, is in the mean, not in the median).
+  const bool use_mean = get("stat", "median") == "mean";
+  auto summary = [&](const std::vector<double>& v) { return use_mean ? mean(v) : median(v); };
   std::string cols;
-  for (const auto& v : part_ms) cols += fmt::format("{:.3f},", median(v));
+  for (const auto& v : part_ms) cols += fmt::format("{:.3f},", summary(v));
   double it_sum = 0;
   for (double i : iterations) it_sum += i;
   const auto stats = scheme.statistics();
   std::printf("%s\n", fmt::format("{},{},{},{},{},{},{},{:.6g},{:.2f},{}{:.3f},{:.2f},{},{:.3f},{:.1f}", dim,
                                   ctx.particles.local_count(), fluid_count<dim>(ctx.particles),
                                   static_cast<long>(stats.at("pressure_unknowns_max")), spec.mps_fluid.linear_solver,
-                                  num_threads(), steps, l0, init_s, cols, median(step_ms),
+                                  num_threads(), steps, l0, init_s, cols, summary(step_ms),
                                   steps ? it_sum / steps : 0.0,
                                   iterations.empty() ? 0 : *std::max_element(iterations.begin(), iterations.end()),
-                                  median(cpu_ms), peak_mib())
+                                  summary(cpu_ms), peak_mib())
                           .c_str());
   return 0;
 }
