@@ -107,6 +107,8 @@ MpsFluidSpec read_mps_fluid(TableReader& t) {
   t.check(s.relaxation >= 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in [0, 1] (got {})", s.relaxation));
   if (t.has("relaxation_time")) {
     if (t.has("relaxation")) t.fail("relaxation_time", "give either relaxation (per step) or relaxation_time, not both");
+    t.check(s.pressure_source == "mixed", "relaxation_time",
+            fmt::format("applies to pressure_source = \"mixed\" only (this case has \"{}\")", s.pressure_source));
     s.relaxation_time = t.optional_quantity("relaxation_time", dims::time, s.relaxation_time);
     t.check(s.relaxation_time > 0 && std::isfinite(s.relaxation_time), "relaxation_time",
             fmt::format("must be a time > 0 (got {} s)", s.relaxation_time));

@@ -182,9 +182,9 @@ TEST(PressureSource, MixedSourceRelaxationTimeIsGammaDtOverTau) {
 }
 
 TEST(PressureSource, RelaxationTimeCaseKey) {
-  auto read = [](const std::string& mps_fluid, const std::string& name) {
+  auto read = [](const std::string& mps_fluid, const std::string& name, const std::string& source = "mixed") {
     ryushi::test::WaterTank t;
-    t.tables = "[mps_fluid]\npressure_source = \"mixed\"\n" + mps_fluid;
+    t.tables = "[mps_fluid]\npressure_source = \"" + source + "\"\n" + mps_fluid;
     return fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), name, {}));
   };
   EXPECT_DOUBLE_EQ(read("relaxation_time = \"25 ms\"\n", "tau.toml").relaxation_time, 0.025);
@@ -203,6 +203,13 @@ TEST(PressureSource, RelaxationTimeCaseKey) {
       EXPECT_NE(message.find("mps_fluid.relaxation_time"), std::string::npos) << message;
       EXPECT_NE(message.find(what), std::string::npos) << message;
     }
+  }
+  // the number_density source has no such term: the key would do nothing there
+  try {
+    read("relaxation_time = \"20 ms\"\n", "bad_tau.toml", "number_density");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("applies to pressure_source = \"mixed\" only"), std::string::npos) << e.what();
   }
 }
 
