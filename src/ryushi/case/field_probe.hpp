@@ -2,8 +2,8 @@
 // Probe "field": a statistic (mean, min, max, sum, count) of one particle field over a region,
 // sampled into probes/NAME.csv (columns: time, value) at the probe cadence (probe.hpp). Vector
 // fields are reduced to their magnitude, or to one component (`component` = "x", "y", "z": e.g.
-// the mean x of a body's positions, its centre of mass when the particles have equal mass). The region is evaluated at each sample, so moving
-// particles are followed.
+// the mean x of a body's positions, its centre of mass when the particles have equal mass).
+// The region is evaluated at each sample, so moving particles are followed.
 #include <string>
 
 #include "ryushi/case/probe.hpp"

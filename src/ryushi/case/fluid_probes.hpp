@@ -18,10 +18,9 @@
 //       Z = max over the region's fluid particles j of (x_j . d/|d|) + l0/2   [m]
 //       (the leading edge of the front; a region of a thin layer near the floor gives the
 //       front of the flow along it, without the splash above).
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "ryushi/case/probe.hpp"
 #include "ryushi/fluid/motion_law.hpp"

@@ -1,9 +1,9 @@
 #include "ryushi/io/case_reader.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

@@ -1,0 +1,44 @@
+"""Least-squares fit of a decaying oscillation, shared by the sloshing validations
+(sloshing_2d/free_decay, sloshing_cube/run)."""
+import math
+
+import numpy as np
+
+
+def fit_damped_cosine(t, y, w_range, zeta_range, points=(161, 86), refinements=40):
+    """Least squares y = A e^{-zeta w t} cos(w t + p) + c.
+
+    A scan over the grid w in w_range (rad/s), zeta in zeta_range (points[0] x points[1] values,
+    ends included), with A, p and c solved linearly at each, then a coordinate search from the
+    best grid point with steps starting at the grid spacing and halving when no move helps
+    (`refinements` rounds). Returns (w, zeta, A, c, rms residual)."""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+
+    def residual(w, zeta):
+        env = np.exp(-zeta * w * t)
+        m = np.array([env * np.cos(w * t), env * np.sin(w * t), np.ones_like(t)]).T
+        coef, *_ = np.linalg.lstsq(m, y, rcond=None)
+        r = y - m @ coef
+        return float(r @ r), coef
+
+    grid_w = np.linspace(w_range[0], w_range[1], points[0])
+    grid_z = np.linspace(zeta_range[0], zeta_range[1], points[1])
+    best = None
+    for w in grid_w:
+        for zeta in grid_z:
+            e, _ = residual(w, zeta)
+            if best is None or e < best[0]:
+                best = (e, w, zeta)
+    _, w, zeta = best
+    step_w, step_z = grid_w[1] - grid_w[0], grid_z[1] - grid_z[0]
+    for _ in range(refinements):
+        improved = False
+        for dw, dz in ((step_w, 0), (-step_w, 0), (0, step_z), (0, -step_z)):
+            e, _ = residual(w + dw, zeta + dz)
+            if e < best[0]:
+                best, w, zeta, improved = (e, w + dw, zeta + dz), w + dw, zeta + dz, True
+        if not improved:
+            step_w, step_z = step_w / 2, step_z / 2
+    e, coef = residual(w, zeta)
+    return w, zeta, float(math.hypot(coef[0], coef[1])), float(coef[2]), math.sqrt(e / len(t))
