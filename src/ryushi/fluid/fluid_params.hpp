@@ -26,7 +26,7 @@ struct MpsFluidParams {
   bool clamp_negative_pressure = true;
   Real collision_distance = 0.5;  ///< units of l0
   Real restitution = 0.2;
-  /// pressure_gradient.hpp: "minimum", "symmetric" or "symmetric_corrected" (case key
+  /// pressure_gradient.hpp: "minimum", "symmetric", "symmetric_corrected" or "symmetric_relative" (case key
   /// [mps_fluid] pressure_gradient);
   /// "corrected", "minimum_corrected", "surface_corrected" for diagnostics only.
   std::string pressure_gradient = "minimum";

@@ -94,19 +94,21 @@ MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i) {
   return m;
 }
 
-template <int dim>
-std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx) {
+/// The mean of own_of(j) over fluid particle i and its fluid neighbours at re_gradient, for
+/// every local particle (T{} for the others); own_of is evaluated once per fluid particle.
+template <int dim, class T, class Own>
+std::vector<T> neighbourhood_means(const cases::Context<dim>& ctx, const T& zero, Own own_of) {
   const Index n = ctx.particles.local_count();
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
-  std::vector<MomentMatrix<dim>> own(static_cast<std::size_t>(n), MomentMatrix<dim>::Zero());
+  std::vector<T> own(static_cast<std::size_t>(n), zero);
   parallel_for(n, [&](Index i) {
-    if (kind[static_cast<std::size_t>(i)] == Kind::fluid) own[static_cast<std::size_t>(i)] = moment_matrix_at<dim>(ctx, i);
+    if (kind[static_cast<std::size_t>(i)] == Kind::fluid) own[static_cast<std::size_t>(i)] = own_of(i);
   });
-  std::vector<MomentMatrix<dim>> mean(static_cast<std::size_t>(n), MomentMatrix<dim>::Zero());
+  std::vector<T> mean(static_cast<std::size_t>(n), zero);
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) return;
-    MomentMatrix<dim> sum = own[k];
+    T sum = own[k];
     int count = 1;
     operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
                                                [&](Index j, const Vec<dim>&, Real, Real) {
@@ -122,15 +124,32 @@ std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& c
 }
 
 template <int dim>
+std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx) {
+  return neighbourhood_means<dim>(ctx, MomentMatrix<dim>(MomentMatrix<dim>::Zero()),
+                                  [&](Index i) { return moment_matrix_at<dim>(ctx, i); });
+}
+
+template <int dim>
+Vec<dim> zeroth_moment_at(const cases::Context<dim>& ctx, Index i) {
+  const auto s = pressure_sums_at<dim>(ctx, i);
+  return s.moment + s.dummy_moment;
+}
+
+template <int dim>
+std::vector<Vec<dim>> mean_zeroth_moments(const cases::Context<dim>& ctx) {
+  return neighbourhood_means<dim>(ctx, Vec<dim>(Vec<dim>::Zero()), [&](Index i) { return zeroth_moment_at<dim>(ctx, i); });
+}
+
+template <int dim>
 Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
-                                                  const MomentMatrix<dim>& mean_moment) {
+                                                  const MomentMatrix<dim>& mean_moment, const Vec<dim>& mean_zeroth) {
   const auto s = pressure_sums_at<dim>(ctx, i);
   const Real pi = ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)];
   const Real scale = Real(dim) / ctx.gradient.lattice.n0;
   const Vec<dim> difference = s.weighted - pi * s.moment;  // sum (P_j - P_i) f_ij, fluid and wall j
   const Vec<dim> linear = (scale * mean_moment).determinant() < Real(0.1) ? Vec<dim>(scale * difference)
                                                                           : Vec<dim>(mean_moment.inverse() * difference);
-  return linear + scale * 2 * pi * (s.moment + s.dummy_moment);
+  return linear + scale * 2 * pi * (s.moment + s.dummy_moment - mean_zeroth);
 }
 
 template <int dim>
@@ -143,11 +162,13 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
                    : params.pressure_gradient == "surface_corrected" ? 3
                    : params.pressure_gradient == "symmetric"         ? 4
                    : params.pressure_gradient == "symmetric_corrected" ? 5
+                   : params.pressure_gradient == "symmetric_relative"  ? 6
                                                                        : 0;
   const std::uint8_t* surface = form == 3 ? store.template add<field::FreeSurface>().data() : nullptr;
   std::vector<Vec<dim>> du(static_cast<std::size_t>(n), Vec<dim>::Zero());
   const std::vector<MomentMatrix<dim>> mean_moment =
-      form == 5 ? mean_moment_matrices<dim>(ctx) : std::vector<MomentMatrix<dim>>{};
+      form >= 5 ? mean_moment_matrices<dim>(ctx) : std::vector<MomentMatrix<dim>>{};
+  const std::vector<Vec<dim>> mean_zeroth = form == 6 ? mean_zeroth_moments<dim>(ctx) : std::vector<Vec<dim>>{};
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) return;
@@ -158,6 +179,8 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
       g = symmetric_pressure_gradient_at<dim>(ctx, i);
     else if (form == 5)
       g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k]);
+    else if (form == 6)
+      g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k], mean_zeroth[k]);
     else if (form == 2 || (form == 3 && surface[k]))
       g = corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min);
     else
@@ -183,8 +206,12 @@ template MomentMatrix<2> moment_matrix_at<2>(const cases::Context<2>&, Index);
 template MomentMatrix<3> moment_matrix_at<3>(const cases::Context<3>&, Index);
 template std::vector<MomentMatrix<2>> mean_moment_matrices<2>(const cases::Context<2>&);
 template std::vector<MomentMatrix<3>> mean_moment_matrices<3>(const cases::Context<3>&);
-template Vec<2> symmetric_corrected_pressure_gradient_at<2>(const cases::Context<2>&, Index, const MomentMatrix<2>&);
-template Vec<3> symmetric_corrected_pressure_gradient_at<3>(const cases::Context<3>&, Index, const MomentMatrix<3>&);
+template Vec<2> symmetric_corrected_pressure_gradient_at<2>(const cases::Context<2>&, Index, const MomentMatrix<2>&, const Vec<2>&);
+template Vec<3> symmetric_corrected_pressure_gradient_at<3>(const cases::Context<3>&, Index, const MomentMatrix<3>&, const Vec<3>&);
+template Vec<2> zeroth_moment_at<2>(const cases::Context<2>&, Index);
+template Vec<3> zeroth_moment_at<3>(const cases::Context<3>&, Index);
+template std::vector<Vec<2>> mean_zeroth_moments<2>(const cases::Context<2>&);
+template std::vector<Vec<3>> mean_zeroth_moments<3>(const cases::Context<3>&);
 template void correct<2>(cases::Context<2>&, const MpsFluidParams<2>&, Real);
 template void correct<3>(cases::Context<3>&, const MpsFluidParams<3>&, Real);
 

@@ -1,7 +1,7 @@
 #pragma once
 // Pressure gradient and the correction of the fluid particles' velocities and positions
 // (references.md 11.1), in one of these forms (MpsFluidParams::pressure_gradient; the case key takes minimum, symmetric,
-// symmetric_corrected, the others are diagnostics):
+// symmetric_corrected, symmetric_relative; the others are diagnostics):
 //
 //   "minimum" (Koshizuka, Nobe & Oka 1998; the default):
 //     <grad P>_i = d/n0 * sum_{j fluid or wall} (P_j - P^_i) (x_j - x_i)/r_ij^2 w(r_ij),
@@ -36,6 +36,20 @@
 //     alone changes Mbar_i by about 1/count of its own M_i, so the form keeps most of the
 //     symmetric form's response that holds water at rest. (C_i = M_i^-1 per particle, as in
 //     "corrected", lets water at rest drift: 0.027 m/s in the 50 x 30 pool.)
+//   "symmetric_relative": symmetric_corrected with its 2 P_i term taken relative to the
+//     neighbourhood's mean,
+//     <grad P>_i = Mbar_i^-1 sum_{j fluid, wall} (P_j - P_i) f_ij + d/n0 * 2 P_i (F_i - Fbar_i),
+//     F_j = sum_{k fluid, wall, dummy} f_jk (the zeroth moment) and Fbar_i the mean of F_j over i
+//     and its fluid neighbours at re_gradient, as Mbar_i is of M_j. Why: F_i is not zero under a
+//     smooth deformation of the packing (the truncated neighbourhoods of the rows next to a
+//     tilted free surface, the fcc packing's anisotropy under any non-affine flow), and the
+//     2 P_i F_i push then acts as a spring on the wave: the 3D first sloshing mode 5.8 % fast,
+//     the 2D one 3.4 % (validation/sloshing_cube/README.md, sixth slice). A smooth F_j is its
+//     own mean to first order, so that push goes; a particle displaced alone changes F_i and
+//     hardly Fbar_i (its neighbours' changes are opposite), so the push toward the middle of its
+//     neighbours stays. It also drops the smooth upward push that the compression gradient of
+//     water at rest gives (F_i points toward the denser water below): water at rest holds less
+//     well than with symmetric_corrected (validation/hydrostatic/README.md, eighth slice).
 //   "minimum_corrected": C_i applied to the minimum form (P_j - P^_i);
 //   "surface_corrected": that at free-surface particles (field::FreeSurface), "minimum" elsewhere.
 //
@@ -77,10 +91,21 @@ MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i);
 template <int dim>
 std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx);
 
-/// <grad P>_i of the "symmetric_corrected" form at fluid particle i, given its Mbar_i.
+/// F_i = sum_{j fluid, wall, dummy} (x_j - x_i)/r_ij^2 w(r_ij) at re_gradient (the zeroth
+/// moment that the symmetric forms' 2 P_i term multiplies, without d/n0).
+template <int dim>
+Vec<dim> zeroth_moment_at(const cases::Context<dim>& ctx, Index i);
+
+/// Fbar_i of the "symmetric_relative" form for every local particle (zero for non-fluid ones).
+template <int dim>
+std::vector<Vec<dim>> mean_zeroth_moments(const cases::Context<dim>& ctx);
+
+/// <grad P>_i of the "symmetric_corrected" form at fluid particle i, given its Mbar_i; with
+/// mean_zeroth = Fbar_i, the "symmetric_relative" form.
 template <int dim>
 Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
-                                                  const MomentMatrix<dim>& mean_moment);
+                                                  const MomentMatrix<dim>& mean_moment,
+                                                  const Vec<dim>& mean_zeroth = Vec<dim>::Zero());
 
 /// Applies the correction to the fluid particles, in the form params.pressure_gradient.
 template <int dim>

@@ -102,7 +102,7 @@ MpsFluidSpec read_mps_fluid(TableReader& t) {
   MpsFluidSpec s;
   s.source = t.ref();
   s.pressure_source = t.optional_choice("pressure_source", {"number_density", "mixed"}, s.pressure_source);
-  s.pressure_gradient = t.optional_choice("pressure_gradient", {"minimum", "symmetric", "symmetric_corrected"}, s.pressure_gradient);
+  s.pressure_gradient = t.optional_choice("pressure_gradient", {"minimum", "symmetric", "symmetric_corrected", "symmetric_relative"}, s.pressure_gradient);
   s.relaxation = t.optional_quantity("relaxation", dims::none, s.relaxation);
   t.check(s.relaxation >= 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in [0, 1] (got {})", s.relaxation));
   if (t.has("relaxation_time")) {

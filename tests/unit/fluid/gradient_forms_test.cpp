@@ -1,4 +1,5 @@
-// The "corrected", "symmetric" and "symmetric_corrected" pressure gradients and the particle shifting against exact answers.
+// The "corrected", "symmetric", "symmetric_corrected" and "symmetric_relative" pressure gradients and the particle
+// shifting against exact answers.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -113,12 +114,57 @@ TEST(PressureGradient, SymmetricCorrectedFormEqualsTheSymmetricOneOnTheLattice) 
   }
 }
 
+void uniform_pressure(cases::Context<2>& ctx, Real value) {
+  auto& p = ctx.particles.get<field::Pressure>();
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) p[k] = value;
+}
+
+TEST(PressureGradient, SymmetricRelativeFormDropsTheSmoothPushAndKeepsTheLocalOne) {
+  // Under a uniform pressure only the 2 P_i term acts: symmetric_corrected pushes by
+  // d/n0 2 P F_i, symmetric_relative by d/n0 2 P (F_i - Fbar_i).
+  const Index centre = 10 * 20 + 10;
+  auto push = [&](cases::Context<2>& ctx, bool relative) {
+    const auto mean_moment = mean_moment_matrices<2>(ctx)[centre];
+    const Vec<2> mean_zeroth = relative ? mean_zeroth_moments<2>(ctx)[centre] : Vec<2>::Zero();
+    return symmetric_corrected_pressure_gradient_at<2>(ctx, centre, mean_moment, mean_zeroth);
+  };
+  // 1. A smooth, non-affine compression x += c (x - x_c)^2 (strain 0 at the centre, up to 0.1
+  //    at the edges): F varies smoothly, so F_i is its own mean to first order.
+  {
+    auto ctx = test::lattice_context(20, 20, 0.01);
+    auto& x = ctx.particles.get<field::Position>();
+    const Real xc = x[centre].x();
+    for (Index k = 0; k < ctx.particles.local_count(); ++k) x[k].x() += 0.5 * (x[k].x() - xc) * (x[k].x() - xc);
+    ctx.update_neighbors();
+    uniform_pressure(ctx, 500);
+    const Vec<2> smooth = push(ctx, false);
+    EXPECT_GT(smooth.norm(), 1.0);  // Pa/m: the symmetric forms push here
+    EXPECT_LT(push(ctx, true).norm(), 0.05 * smooth.norm());
+    EXPECT_NEAR(zeroth_moment_at<2>(ctx, centre).x() * 2 * 500 * 2 / ctx.gradient.lattice.n0, smooth.x(), 1e-9 * smooth.norm());
+  }
+  // 2. The centre particle displaced alone by 0.1 l0: its neighbours' F_j change by minus its
+  //    own change in sum (f_ji = -f_ij), so Fbar_i stays and the push toward the middle of the
+  //    neighbours is kept.
+  {
+    auto ctx = test::lattice_context(20, 20, 0.01);
+    ctx.particles.get<field::Position>()[centre] += Vec<2>(0.001, 0.0004);
+    ctx.update_neighbors();
+    uniform_pressure(ctx, 500);
+    const Vec<2> local = push(ctx, false);
+    EXPECT_GT(local.norm(), 100.0);
+    EXPECT_GT(local.x(), 0);  // the acceleration -grad P / rho points back toward the lattice site
+    EXPECT_LT((push(ctx, true) - local).norm(), 0.05 * local.norm());
+  }
+}
+
 TEST(PressureGradient, CaseKeyChoosesTheFormAndRejectsOthersByName) {
   ryushi::test::WaterTank t;
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric\"\n";
   EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "sym.toml", {})).pressure_gradient, "symmetric");
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric_corrected\"\n";
   EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "symc.toml", {})).pressure_gradient, "symmetric_corrected");
+  t.tables = "[mps_fluid]\npressure_gradient = \"symmetric_relative\"\n";
+  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "symr.toml", {})).pressure_gradient, "symmetric_relative");
   t.tables.clear();
   EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, "minimum");
   t.tables = "[mps_fluid]\npressure_gradient = \"corrected\"\n";  // diagnostics only: not a case value
