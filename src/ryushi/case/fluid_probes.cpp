@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ryushi/case/kernel_gauge.hpp"
 #include "ryushi/fluid/wall_motion.hpp"
 
 namespace ryushi::cases {
@@ -66,9 +67,19 @@ SurfaceElevationProbe<dim>::SurfaceElevationProbe(const io::ProbeSpec& spec, con
       point_(probe_vector<dim>(spec, "point")),
       up_(vertical<dim>(setup.gravity)),
       width_(probe_number(spec, "width", setup.l0)),
-      l0_(setup.l0) {
+      l0_(setup.l0),
+      radius_(probe_number(spec, "radius", 3 * setup.l0)) {
   if (!(width_ > 0))
     throw InputError(fmt::format("{}: key 'width' must be > 0 (got {})", probe_where(spec), width_));
+  const auto method = spec.options.find("method");
+  if (method != spec.options.end() && !method->second.empty()) {
+    if (method->second != "top" && method->second != "kernel")
+      throw InputError(fmt::format("{}: key 'method' must be \"top\" or \"kernel\" (got \"{}\")", probe_where(spec),
+                                   method->second));
+    kernel_ = method->second == "kernel";
+  }
+  if (!(radius_ > 0))
+    throw InputError(fmt::format("{}: key 'radius' must be > 0 (got {})", probe_where(spec), radius_));
   const auto follow = spec.options.find("follow");
   if (follow == spec.options.end() || follow->second.empty()) return;
   if (setup.spec)
@@ -88,12 +99,19 @@ double SurfaceElevationProbe<dim>::elevation(const ParticleStore<dim>& particles
   const auto& x = particles.template get<field::Position>();
   const auto& kind = particles.template get<field::ParticleKind>();
   double top = -std::numeric_limits<double>::infinity();
+  std::vector<GaugeParticle> near;
   for (Index i : region_.select(particles)) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) continue;
     const Vec<dim> d = x[k] - point;
-    if ((d - d.dot(up_) * up_).norm() <= width_) top = std::max(top, x[k].dot(up_));
+    const Real horizontal = (d - d.dot(up_) * up_).norm();
+    if (kernel_) {
+      if (horizontal < radius_) near.push_back({horizontal * horizontal, x[k].dot(up_)});
+    } else if (horizontal <= width_) {
+      top = std::max(top, x[k].dot(up_));
+    }
   }
+  if (kernel_) return kernel_surface_height(near, radius_, 0.25 * std::min(l0_, radius_));
   return std::isfinite(top) ? top + 0.5 * l0_ : nan;
 }
 

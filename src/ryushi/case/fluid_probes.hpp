@@ -14,6 +14,10 @@
 //       p's vertical component does not matter. With `follow` = the name of a [boundary] of
 //       type "motion", p moves with that boundary, p(t) = p + d(t) e (a probe at the wall of a
 //       shaken tank).
+//       `method = "kernel"` (radius R = 3 l0 by default) reads instead the kernel wave gauge of
+//       case/kernel_gauge.hpp on that line (the fluid particles within R of it): continuous
+//       in the particles' positions, so it resolves waves smaller than a spacing; `width`
+//       then does not apply.
 //   "surge_front"  (direction d):
 //       Z = max over the region's fluid particles j of (x_j . d/|d|) + l0/2   [m]
 //       (the leading edge of the front; a region of a thin layer near the floor gives the
@@ -65,6 +69,8 @@ class SurfaceElevationProbe final : public Probe<dim> {
   Vec<dim> up_;
   Real width_;
   Real l0_;
+  bool kernel_ = false;  ///< method "kernel" (else "top")
+  Real radius_;          ///< the kernel gauge's radius
   std::optional<fluid::MotionLaw> follow_;  ///< the followed boundary's d(t)
   Vec<dim> follow_direction_ = Vec<dim>::Zero();
 };

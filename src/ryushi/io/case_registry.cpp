@@ -73,7 +73,9 @@ const std::vector<TypeSchema>& probe_types() {
       {"pressure", {{"point", V::vector, dims::length, true, {}, ""}, {"radius", V::number, dims::length, true, {}, ""}}},
       {"surface_elevation",
        {{"point", V::vector, dims::length, true, {}, ""}, {"width", V::number, dims::length, false, {}, ""},
-        {"follow", V::string, dims::none, false, {}, ""}}},
+        {"follow", V::string, dims::none, false, {}, ""},
+        {"method", V::string, dims::none, false, {"top", "kernel"}, "top"},
+        {"radius", V::number, dims::length, false, {}, ""}}},
       {"surge_front", {{"direction", V::vector, dims::none, true, {}, ""}}},
       {"wall_force", {}},
   };
