@@ -6,7 +6,18 @@ timed, with the front x_max (the largest x of a fluid particle + l0/2, from the 
 surface: the `surge_front` probe over all fluid) at the end time.
 
     /usr/bin/python3 bench/fluid_peers.py RYUSHI_BINARY OUT_DIR [--repeat 3] [--solver cg_amg]
-        [--only mpsbasic,polymps,pysph] [--max-fluid N]
+        [--only mpsbasic,polymps,pysph] [--max-fluid N] [--peer-compressibility] [--peer-time-step]
+        [--tolerance T]
+
+--peer-compressibility: each MPS peer's own PPE compressibility (`[mps_fluid] compressibility`,
+alpha rho/dt^2 on the diagonal: PolyMPS `alpha` = 1e-6 Pa^-1, MPS-Basic `compressibility` =
+0.45e-9 Pa^-1, mps-peers.md section 3) instead of ryushi's default 0 (incompressible), so the
+solve is of the same equation the peer solves; PySPH stays at 0.
+--peer-time-step: the peer's fixed step (its end time over its step count: 0.04-0.05 l0 s/m
+for the MPS peers) instead of ryushi's automatic one (Courant 0.2), so both take the same
+steps; with --peer-compressibility the pressure equation is then the peer's, term for term.
+--tolerance: the pressure solve's relative residual (`[mps_fluid] tolerance`; ryushi's default
+1e-9; the MPS peers stop at 2.2e-16 or 2N iterations).
 
 Runs are sequential, each with OMP_WAIT_POLICY=passive and --threads 2 (the peers' 2 threads).
 Prints one Markdown row per run: wall is the median of the repeats (min in brackets).
@@ -27,7 +38,7 @@ dimension = 2
 solver = "mps_fluid"
 particle_spacing = {l0!r}
 end_time = {end!r}
-domain_min = [{xlo!r}, {xlo!r}]
+{time_step}domain_min = [{xlo!r}, {xlo!r}]
 domain_max = [{xhi!r}, {yhi!r}]
 gravity = [0.0, {g!r}]
 [mps]
@@ -37,6 +48,8 @@ re_laplacian = 3.1
 surface_threshold = 0.97
 [mps_fluid]
 linear_solver = "{solver}"
+compressibility = "{alpha} Pa^-1"
+tolerance = {tolerance!r}
 [output]
 interval = 0
 probe_interval = "10 ms"
@@ -62,6 +75,9 @@ type = "surge_front"
 direction = [1, 0]
 region = {{ kinds = ["fluid"] }}
 """
+
+# The peers' own PPE compressibility (Pa^-1; mps-peers.md section 3), for --peer-compressibility.
+PEER_COMPRESSIBILITY = {"mpsbasic": 0.45e-9, "polymps": 1e-6, "pysph": 0.0}
 
 # peer, column w x h, tank w x h, g, nu, [(l0, end time, the peer's figures)]
 # peer figures: N, steps, wall s, particle-steps/s, peak MB, front x at the end (None: not given)
@@ -104,6 +120,9 @@ def main():
     ap.add_argument("--solver", default="cg_amg")
     ap.add_argument("--only", default="mpsbasic,polymps,pysph")
     ap.add_argument("--max-fluid", type=int, default=10**9)
+    ap.add_argument("--peer-compressibility", action="store_true")
+    ap.add_argument("--peer-time-step", action="store_true")
+    ap.add_argument("--tolerance", type=float, default=1e-9)
     a = ap.parse_args()
     a.out.mkdir(parents=True, exist_ok=True)
     print("| peer | l0 (m) | T end (s) | ryushi N (fluid) | steps | wall (s) | ms/step | particle-steps/s "
@@ -119,7 +138,10 @@ def main():
             name = f"{key}_{l0:g}".replace(".", "p")
             case = a.out / f"{name}.toml"
             case.write_text(CASE.format(name=name, l0=l0, end=end, xlo=-(5 * l0 + 0.05), xhi=tw + 5 * l0 + 0.05, yhi=th + 1.0, g=g,
-                                        nu=nu, cw=cw, ch=ch, tw=tw, th=th, solver=a.solver))
+                                        nu=nu, cw=cw, ch=ch, tw=tw, th=th, solver=a.solver,
+                                        alpha=PEER_COMPRESSIBILITY[key] if a.peer_compressibility else 0.0,
+                                        time_step=f"time_step = {end / peer[1]!r}\n" if a.peer_time_step else "",
+                                        tolerance=a.tolerance))
             walls, last = [], None
             for _ in range(a.repeat):
                 summary, rss, front, t = run_once(a.binary, case, a.out / name)

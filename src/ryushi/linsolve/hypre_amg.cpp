@@ -214,48 +214,8 @@ class HypreAmgSolver final : public LinearSolver {
     }
   }
 
-  /// max |a_ij - a_ji| against max |a_ij|, in one parallel pass without a transposed copy:
-  /// each entry above the diagonal is compared with its mirror, found by bisection in row j
-  /// (columns ascend in a compressed Eigen matrix), or with 0 if it has none; as many non-zero
-  /// entries below the diagonal as non-zero mirrors found then means every one has its mirror.
   void check_symmetric(const SparseMatrix& A) const {
-    const int* outer = A.outerIndexPtr();
-    const int* inner = A.innerIndexPtr();
-    const Real* value = A.valuePtr();
-    const auto n = static_cast<Index>(A.rows());
-    std::vector<Real> row_max(static_cast<std::size_t>(n)), row_asym(static_cast<std::size_t>(n));
-    std::vector<long> row_balance(static_cast<std::size_t>(n));  // mirrors found minus entries below
-    parallel_for(n, [&](Index i) {
-      Real m = 0, asym = 0;
-      long balance = 0;
-      for (int k = outer[i]; k < outer[i + 1]; ++k) {
-        const int j = inner[k];
-        m = std::max(m, std::abs(value[k]));
-        if (j < i) {
-          balance -= value[k] != 0 ? 1 : 0;
-          continue;
-        }
-        if (j == i) continue;
-        const int* end = inner + outer[j + 1];
-        const int* at = std::lower_bound(inner + outer[j], end, static_cast<int>(i));
-        const Real a_ji = at != end && *at == i ? value[at - inner] : 0;
-        balance += a_ji != 0 ? 1 : 0;
-        asym = std::max(asym, std::abs(value[k] - a_ji));
-      }
-      const auto r = static_cast<std::size_t>(i);
-      row_max[r] = m;
-      row_asym[r] = asym;
-      row_balance[r] = balance;
-    });
-    const Real scale = n > 0 ? *std::max_element(row_max.begin(), row_max.end()) : 0;
-    Real asym = n > 0 ? *std::max_element(row_asym.begin(), row_asym.end()) : 0;
-    long balance = 0;
-    for (const long b : row_balance) balance += b;
-    if (balance != 0) asym = std::max(asym, scale);  // an entry below the diagonal without a mirror
-    if (asym > 1e-12 * scale)
-      throw SolverError(fmt::format("{}: {} needs a symmetric matrix, but max |a_ij - a_ji| = {} (max |a_ij| = {}); "
-                                    "use gmres_amg or bicgstab_amg",
-                                    params_.system_name, name_, format_sci(asym), format_sci(scale)));
+    require_symmetric(A, params_.system_name, name_, "gmres_amg or bicgstab_amg");
   }
 
   // The preconditioner callbacks: the Krylov solver hands its own matrix (A), the V-cycle runs

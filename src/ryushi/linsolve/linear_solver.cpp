@@ -111,4 +111,13 @@ void check_params(const SolverParams& p) {
   if (p.amg_setup_reuse < 1) bad("amg_setup_reuse", fmt::format("must be >= 1, got {}", p.amg_setup_reuse));
 }
 
+void require_symmetric(const SparseMatrix& A, const std::string& system, const std::string& solver,
+                       const std::string& alternative) {
+  const Real scale = max_abs_entry(A);
+  const Real asym = max_asymmetry(A);
+  if (asym > 1e-12 * scale)
+    throw SolverError(fmt::format("{}: {} needs a symmetric matrix, but max |a_ij - a_ji| = {} (max |a_ij| = {}); use {}",
+                                  system, solver, format_sci(asym), format_sci(scale), alternative));
+}
+
 }  // namespace ryushi::linsolve

@@ -1,7 +1,7 @@
 #pragma once
 // LinearSolver: the narrow interface between the physics that assembles A x = b and the
 // backends that solve it (style habit 7). A backend is chosen by the string SolverParams::type
-// (see solver_registry.hpp): "sparse_lu", "umfpack", "bicgstab_ilut", "gmres_ilut", "cg_ic".
+// (see solver_registry.hpp): "sparse_lu", "umfpack", "bicgstab_ilut", "gmres_ilut", "cg_ic", "cg_jacobi".
 //
 //   auto solver = linsolve::make_linear_solver(params);   // InputError for an unknown type
 //   solver->set_operator(A);       // factorise / build the preconditioner; SolverError if singular
@@ -136,6 +136,11 @@ void require_converged(const SolveReport& report, const std::string& system);
 /// For backends: SolverError naming the system and solver if A is not square, has a NaN or
 /// infinite entry, or has a zero row ("... is singular: row 17 (of 400) is zero").
 void check_operator(const SparseMatrix& A, const std::string& system, const std::string& solver);
+
+/// For the conjugate-gradient backends: SolverError naming the system and the solver, and
+/// suggesting `alternative`, unless max |a_ij - a_ji| <= 1e-12 max |a_ij|.
+void require_symmetric(const SparseMatrix& A, const std::string& system, const std::string& solver,
+                       const std::string& alternative);
 
 /// For backends with set_operator(A, P): check_operator(P) and SolverError naming the system if
 /// P is not of A's size.

@@ -6,6 +6,7 @@
 #include "ryushi/core/error.hpp"
 #include "ryushi/linsolve/bicgstab_ilut.hpp"
 #include "ryushi/linsolve/cg_ic.hpp"
+#include "ryushi/linsolve/cg_jacobi.hpp"
 #include "ryushi/linsolve/gmres_ilut.hpp"
 #include "ryushi/linsolve/hypre_amg.hpp"
 #include "ryushi/linsolve/sparse_lu.hpp"
@@ -39,6 +40,7 @@ void register_builtin_solvers(SolverRegistry& r) {
   r.add("bicgstab_ilut", make_bicgstab_ilut);
   r.add("gmres_ilut", make_gmres_ilut);
   r.add("cg_ic", make_cg_ic);
+  r.add("cg_jacobi", make_cg_jacobi);
   r.add("gmres_amg", make_gmres_amg);
   r.add("bicgstab_amg", make_bicgstab_amg);
   r.add("cg_amg", make_cg_amg);

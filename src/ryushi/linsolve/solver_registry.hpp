@@ -9,6 +9,8 @@
 //   bicgstab_ilut   BiCGSTAB + incomplete LU (ILUT)               non-symmetric
 //   gmres_ilut      restarted GMRES + incomplete LU (ILUT)        non-symmetric
 //   cg_ic           conjugate gradient + incomplete Cholesky      symmetric positive definite
+//   cg_jacobi       conjugate gradient + diagonal (Jacobi)        symmetric positive definite,
+//                                                                 well conditioned
 //   gmres_amg       GMRES + hypre BoomerAMG (optional)            non-symmetric
 //   bicgstab_amg    BiCGSTAB + hypre BoomerAMG (optional)         non-symmetric
 //   cg_amg          CG + hypre BoomerAMG (optional)               symmetric positive definite
@@ -38,7 +40,8 @@ class SolverRegistry {
   std::map<std::string, SolverFactory> factories_;
 };
 
-/// Registers sparse_lu, umfpack, bicgstab_ilut, gmres_ilut, cg_ic and the hypre AMG backends.
+/// Registers sparse_lu, umfpack, bicgstab_ilut, gmres_ilut, cg_ic, cg_jacobi and the hypre AMG
+/// backends.
 /// (umfpack and the *_amg names are registered in every build; where UMFPACK or hypre was not
 /// found, making them throws InputError saying so.)
 void register_builtin_solvers(SolverRegistry& registry);

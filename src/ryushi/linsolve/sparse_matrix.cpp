@@ -33,12 +33,43 @@ Index first_zero_row(const SparseMatrix& A) {
   return -1;
 }
 
+Real max_abs_entry(const SparseMatrix& A) {
+  const auto n = static_cast<Index>(A.outerSize());
+  std::vector<Real> row_max(static_cast<std::size_t>(n), 0);
+  parallel_for(n, [&](Index i) {
+    Real m = 0;
+    for (SparseMatrix::InnerIterator it(A, static_cast<int>(i)); it; ++it) m = std::max(m, std::abs(it.value()));
+    row_max[static_cast<std::size_t>(i)] = m;
+  });
+  return n > 0 ? *std::max_element(row_max.begin(), row_max.end()) : 0;
+}
+
 Real max_asymmetry(const SparseMatrix& A) {
-  const SparseMatrix At = A.transpose();
-  const SparseMatrix d = A - At;
-  Real m = 0;
-  for (int k = 0; k < d.nonZeros(); ++k) m = std::max(m, std::abs(d.valuePtr()[k]));
-  return m;
+  if (!A.isCompressed()) {
+    SparseMatrix compressed = A;
+    compressed.makeCompressed();
+    return max_asymmetry(compressed);
+  }
+  // One parallel pass, no transposed copy: each off-diagonal entry a_ij is compared with its
+  // mirror a_ji, found by bisection in row j (the columns of a compressed row ascend), or 0.
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const Real* value = A.valuePtr();
+  const auto n = static_cast<Index>(A.rows());
+  std::vector<Real> row_asym(static_cast<std::size_t>(n), 0);
+  parallel_for(n, [&](Index i) {
+    Real asym = 0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k) {
+      const int j = inner[k];
+      if (j == i || j >= n) continue;
+      const int* end = inner + outer[j + 1];
+      const int* at = std::lower_bound(inner + outer[j], end, static_cast<int>(i));
+      const Real a_ji = at != end && *at == i ? value[at - inner] : 0;
+      asym = std::max(asym, std::abs(value[k] - a_ji));
+    }
+    row_asym[static_cast<std::size_t>(i)] = asym;
+  });
+  return n > 0 ? *std::max_element(row_asym.begin(), row_asym.end()) : 0;
 }
 
 bool all_finite(const Vector& v) { return v.allFinite(); }

@@ -27,7 +27,11 @@ Real norm_inf(const SparseMatrix& A);
 /// Index of the first row with no non-zero entry (explicit zeros count as zero); -1 if none.
 Index first_zero_row(const SparseMatrix& A);
 
-/// Largest |a_ij - a_ji| over all entries (0 for a symmetric matrix).
+/// Largest |a_ij| (0 for an empty matrix); one parallel pass.
+Real max_abs_entry(const SparseMatrix& A);
+
+/// Largest |a_ij - a_ji| over all entries (0 for a symmetric matrix); one parallel pass, no
+/// transposed copy.
 Real max_asymmetry(const SparseMatrix& A);
 
 /// A sparsified copy of A for building a preconditioner: an off-diagonal entry a_ij with

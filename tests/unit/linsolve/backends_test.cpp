@@ -116,7 +116,7 @@ TEST_P(Backend, OperatorCanBeReplaced) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBuiltins, Backend,
-                         ::testing::Values("sparse_lu", "umfpack", "bicgstab_ilut", "gmres_ilut", "cg_ic"),
+                         ::testing::Values("sparse_lu", "umfpack", "bicgstab_ilut", "gmres_ilut", "cg_ic", "cg_jacobi"),
                          [](const auto& info) { return info.param; });
 
 INSTANTIATE_TEST_SUITE_P(NonSymmetricBuiltins, NonSymmetricBackend,

@@ -1,6 +1,7 @@
 // linsolve::drop_small_couplings (sparse_matrix.hpp): the sparsified copy the AMG preconditioner
 // is built from. Checked entry by entry against the rule: an off-diagonal below the tolerance x
 // the row's largest off-diagonal goes into the diagonal, everything else stays as it was.
+// Also max_asymmetry and max_abs_entry, the symmetry check of the conjugate-gradient backends.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,6 +68,29 @@ TEST(DropSmallCouplings, KeepsRowSumsAndZeroToleranceIsTheIdentity) {
   const SparseMatrix same = drop_small_couplings(A, 0);
   EXPECT_EQ(same.nonZeros(), A.nonZeros());
   EXPECT_EQ((same - A).norm(), 0);
+}
+
+TEST(MaxAsymmetry, AgainstTheDenseTranspose) {
+  Eigen::MatrixXd d(4, 4);
+  d << 4, -1, 0, 0.5,  // (0, 3) = 0.5 against (3, 0) = 0.25
+      -1, 4, -2, 0,    //
+      0, -2, 4, 0,     //
+      0.25, 0, -3, 4;  // (3, 2) = -3 has no mirror: |a_32 - 0| = 3
+  const SparseMatrix A = from_dense(d);
+  EXPECT_DOUBLE_EQ(max_asymmetry(A), (d - d.transpose()).cwiseAbs().maxCoeff());
+  EXPECT_DOUBLE_EQ(max_asymmetry(A), 3.0);
+  EXPECT_DOUBLE_EQ(max_abs_entry(A), 4.0);
+  EXPECT_EQ(max_asymmetry(poisson_2d(6)), 0.0);
+  // An uncompressed matrix (room reserved per row) gives the same.
+  SparseMatrix U(4, 4);
+  U.reserve(Eigen::VectorXi::Constant(4, 6));
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (d(i, j) != 0) U.insert(i, j) = d(i, j);
+  ASSERT_FALSE(U.isCompressed());
+  EXPECT_DOUBLE_EQ(max_asymmetry(U), 3.0);
+  EXPECT_EQ(max_asymmetry(SparseMatrix(0, 0)), 0.0);
+  EXPECT_EQ(max_abs_entry(SparseMatrix(0, 0)), 0.0);
 }
 
 }  // namespace

@@ -156,7 +156,7 @@ TEST_P(Iterative, WarmStartFromTheSolutionNeedsNoIteration) {
 }
 
 INSTANTIATE_TEST_SUITE_P(IterativeBackends, Iterative,
-                         ::testing::Values("bicgstab_ilut", "gmres_ilut", "cg_ic"),
+                         ::testing::Values("bicgstab_ilut", "gmres_ilut", "cg_ic", "cg_jacobi"),
                          [](const auto& info) { return info.param; });
 
 TEST(RequireConverged, MessageHasSystemSolverIterationsResidualTolerance) {
@@ -192,7 +192,7 @@ TEST(Registry, UnknownNameIsInputErrorListingKnownNames) {
     for (const auto& name : builtin_solver_names()) EXPECT_TRUE(has(msg, name));
   }
   EXPECT_EQ(builtin_solver_names(),
-            (std::vector<std::string>{"bicgstab_amg", "bicgstab_ilut", "cg_amg", "cg_ic", "gmres_amg", "gmres_ilut",
+            (std::vector<std::string>{"bicgstab_amg", "bicgstab_ilut", "cg_amg", "cg_ic", "cg_jacobi", "gmres_amg", "gmres_ilut",
                                       "sparse_lu", "umfpack"}));
 }
 
@@ -261,9 +261,12 @@ TEST(Misuse, NonFiniteEntryIsNamed) {
 }
 
 TEST(CgIc, RefusesNonSymmetricMatrix) {
-  auto solver = make_linear_solver(params_for("cg_ic"));
   const SparseMatrix A = convection_diffusion_2d(8, 30, 0);
-  EXPECT_TRUE(has(solver_error_of([&] { solver->set_operator(A); }), "symmetric"));
+  for (const std::string type : {"cg_ic", "cg_jacobi"}) {
+    auto solver = make_linear_solver(params_for(type));
+    const std::string m = solver_error_of([&] { solver->set_operator(A); });
+    EXPECT_TRUE(has(m, type + " needs a symmetric matrix")) << m;
+  }
 }
 
 TEST(CgIc, IndefiniteMatrixDoesNotConverge) {

@@ -141,7 +141,7 @@ TEST_F(PreconditionerMatrix, ZeroRowOrNonSymmetricPreconditionerMatrixIsRefused)
 
 TEST(PreconditionerMatrixBackends, BackendsWithoutItRefuseNamingTheSystem) {
   const SparseMatrix A = poisson_2d(8), P = A;
-  for (const std::string type : {"sparse_lu", "bicgstab_ilut", "gmres_ilut", "cg_ic"}) {
+  for (const std::string type : {"sparse_lu", "bicgstab_ilut", "gmres_ilut", "cg_ic", "cg_jacobi"}) {
     auto solver = make_linear_solver(params_for(type));
     EXPECT_FALSE(solver->accepts_preconditioner_matrix()) << type;
     try {
