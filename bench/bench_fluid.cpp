@@ -91,6 +91,11 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   if (kv.count("solver")) overrides.push_back("mps_fluid.linear_solver=\"" + get("solver", "") + "\"");
   if (kv.count("tolerance")) overrides.push_back("mps_fluid.tolerance=" + get("tolerance", ""));
   if (kv.count("re_laplacian")) overrides.push_back("mps.re_laplacian=" + get("re_laplacian", ""));
+  // compressibility=ALPHA (Pa^-1) and dt_per_l0=S (s/m: a fixed step S l0 at the rescaled
+  // spacing), e.g. PolyMPS's own equation: compressibility=1e-6 dt_per_l0=0.05 (bench/README.md).
+  if (kv.count("compressibility")) overrides.push_back("mps_fluid.compressibility=" + get("compressibility", ""));
+  if (kv.count("dt_per_l0"))
+    overrides.push_back(fmt::format("simulation.time_step={}", std::stod(get("dt_per_l0", "")) * l0));
   const io::CaseSpec spec = io::read_case(case_file, overrides);
   const int steps = std::stoi(get("steps", "3"));
   const int warmup = std::stoi(get("warmup", "3"));
@@ -173,7 +178,8 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: bench_fluid FLUID_PARTICLES [case=FILE] [solver=cg_ic|cg_amg] [steps=3] "
-                         "[warmup=3] [threads=N] [tolerance=1e-9] [re_laplacian=3.1] [header=1]\n");
+                         "[warmup=3] [threads=N] [tolerance=1e-9] [re_laplacian=3.1] [compressibility=ALPHA] "
+                         "[dt_per_l0=S] [header=1]\n");
     return 2;
   }
   Options kv;

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ryushi/core/error.hpp"
+#include "ryushi/core/parallel.hpp"
 
 namespace ryushi::linsolve {
 
@@ -46,15 +48,31 @@ void check_operator(const SparseMatrix& A, const std::string& system, const std:
   if (A.rows() != A.cols() || A.rows() == 0)
     throw SolverError(fmt::format("{}: {}: the matrix must be square and non-empty, got {} x {}", system,
                                   solver, A.rows(), A.cols()));
-  for (int i = 0; i < A.outerSize(); ++i)
-    for (SparseMatrix::InnerIterator it(A, i); it; ++it)
-      if (!std::isfinite(it.value()))
-        throw SolverError(fmt::format("{}: {}: the matrix has {} at row {}, column {}", system, solver,
-                                      it.value(), i, it.index()));
-  const Index row = first_zero_row(A);
-  if (row >= 0)
-    throw SolverError(
-        fmt::format("{}: {}: the matrix is singular: row {} (of {}) is zero", system, solver, row, A.rows()));
+  // One parallel pass: per row, its first non-finite entry's column (-1: none) and whether it
+  // has a non-zero; then the first offending row, in order, names the error.
+  const auto rows = static_cast<Index>(A.outerSize());
+  std::vector<int> bad_column(static_cast<std::size_t>(rows), -1);
+  std::vector<char> nonzero(static_cast<std::size_t>(rows), 0);
+  parallel_for(rows, [&](Index i) {
+    const auto r = static_cast<std::size_t>(i);
+    for (SparseMatrix::InnerIterator it(A, static_cast<int>(i)); it; ++it) {
+      if (!std::isfinite(it.value())) {
+        bad_column[r] = static_cast<int>(it.index());
+        return;
+      }
+      if (it.value() != 0) nonzero[r] = 1;
+    }
+  });
+  for (Index i = 0; i < rows; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    if (bad_column[r] >= 0)
+      throw SolverError(fmt::format("{}: {}: the matrix has {} at row {}, column {}", system, solver,
+                                    A.coeff(static_cast<int>(i), bad_column[r]), i, bad_column[r]));
+  }
+  for (Index i = 0; i < rows; ++i)
+    if (!nonzero[static_cast<std::size_t>(i)])
+      throw SolverError(
+          fmt::format("{}: {}: the matrix is singular: row {} (of {}) is zero", system, solver, i, A.rows()));
 }
 
 void check_preconditioner_matrix(const SparseMatrix& A, const SparseMatrix& P, const std::string& system,

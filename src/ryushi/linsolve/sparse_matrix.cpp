@@ -50,25 +50,42 @@ Real max_asymmetry(const SparseMatrix& A) {
     compressed.makeCompressed();
     return max_asymmetry(compressed);
   }
-  // One parallel pass, no transposed copy: each off-diagonal entry a_ij is compared with its
-  // mirror a_ji, found by bisection in row j (the columns of a compressed row ascend), or 0.
+  // One parallel pass, no transposed copy: each entry a_ij above the diagonal is compared with
+  // its mirror a_ji, found by bisection in row j (the columns of a compressed row ascend), or 0.
+  // The entries below the diagonal are only counted: if as many are non-zero as non-zero
+  // mirrors were found, each has been compared. Otherwise (an entry below without a mirror
+  // above) a second pass compares the entries below with theirs too.
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const Real* value = A.valuePtr();
   const auto n = static_cast<Index>(A.rows());
   std::vector<Real> row_asym(static_cast<std::size_t>(n), 0);
-  parallel_for(n, [&](Index i) {
-    Real asym = 0;
-    for (int k = outer[i]; k < outer[i + 1]; ++k) {
-      const int j = inner[k];
-      if (j == i || j >= n) continue;
-      const int* end = inner + outer[j + 1];
-      const int* at = std::lower_bound(inner + outer[j], end, static_cast<int>(i));
-      const Real a_ji = at != end && *at == i ? value[at - inner] : 0;
-      asym = std::max(asym, std::abs(value[k] - a_ji));
-    }
-    row_asym[static_cast<std::size_t>(i)] = asym;
-  });
+  std::vector<long> row_balance(static_cast<std::size_t>(n), 0);  // mirrors found minus entries below
+  const auto compare = [&](bool below_too) {
+    parallel_for(n, [&](Index i) {
+      Real asym = 0;
+      long balance = 0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) {
+        const int j = inner[k];
+        if (j == i || j >= n) continue;
+        if (j < i && !below_too) {
+          balance -= value[k] != 0 ? 1 : 0;
+          continue;
+        }
+        const int* end = inner + outer[j + 1];
+        const int* at = std::lower_bound(inner + outer[j], end, static_cast<int>(i));
+        const Real a_ji = at != end && *at == i ? value[at - inner] : 0;
+        balance += a_ji != 0 ? 1 : 0;
+        asym = std::max(asym, std::abs(value[k] - a_ji));
+      }
+      row_asym[static_cast<std::size_t>(i)] = asym;
+      row_balance[static_cast<std::size_t>(i)] = balance;
+    });
+  };
+  compare(false);
+  long balance = 0;
+  for (const long b : row_balance) balance += b;
+  if (balance != 0) compare(true);
   return n > 0 ? *std::max_element(row_asym.begin(), row_asym.end()) : 0;
 }
 
