@@ -24,15 +24,6 @@ Real norm_inf(const SparseMatrix& A) {
   return m;
 }
 
-Index first_zero_row(const SparseMatrix& A) {
-  for (int i = 0; i < A.outerSize(); ++i) {
-    bool any = false;
-    for (SparseMatrix::InnerIterator it(A, i); it && !any; ++it) any = it.value() != 0;
-    if (!any) return static_cast<Index>(i);
-  }
-  return -1;
-}
-
 Real max_abs_entry(const SparseMatrix& A) {
   const auto n = static_cast<Index>(A.outerSize());
   std::vector<Real> row_max(static_cast<std::size_t>(n), 0);

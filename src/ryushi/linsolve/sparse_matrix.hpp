@@ -24,9 +24,6 @@ Real relative_residual(const SparseMatrix& A, const Vector& b, const Vector& x);
 /// Infinity norm of A: max_i sum_j |a_ij|.
 Real norm_inf(const SparseMatrix& A);
 
-/// Index of the first row with no non-zero entry (explicit zeros count as zero); -1 if none.
-Index first_zero_row(const SparseMatrix& A);
-
 /// Largest |a_ij| (0 for an empty matrix); one parallel pass.
 Real max_abs_entry(const SparseMatrix& A);
 
