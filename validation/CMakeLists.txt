@@ -17,3 +17,7 @@ foreach(dir ${case_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# validation.fits: the sloshing fits against signals whose answer is known (label unit).
+add_test(NAME validation.fits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lib/fits_test.py)
+set_tests_properties(validation.fits PROPERTIES LABELS "unit")
