@@ -11,8 +11,10 @@ void ParticlesOnlyScheme<dim>::initialize(Context<dim>& ctx) {
   auto& n = ctx.particles.template add<field::NumberDensity>();
   operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re,
                                  std::span<Real>(n.data(), static_cast<std::size_t>(ctx.particles.local_count())));
+  const auto& lattice = ctx.number_density.lattice;
   const Index surface = fluid::mark_free_surface(
-      ctx.particles, fluid::FreeSurfaceParams{ctx.number_density.lattice.n0, beta_});
+      ctx.particles, fluid::FreeSurfaceParams{lattice.n0, beta_, neighbor_beta_, lattice.neighbours}, ctx.neighbors,
+      ctx.number_density.re);
   stats_["n0"] = ctx.number_density.lattice.n0;
   stats_["free_surface_particles"] = static_cast<double>(surface);
   stats_["neighbour_entries"] = static_cast<double>(ctx.neighbors.entries());

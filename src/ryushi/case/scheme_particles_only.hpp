@@ -1,7 +1,7 @@
 #pragma once
 // Solver "none": no time march. Builds the particles, then computes the MPS diagnostics that
 // every later solver starts from: number density n_i (8) at re_number_density and the
-// free-surface flag n_i < beta n0. Useful to check a geometry before a long run.
+// free-surface flag (n_i < beta n0, or the neighbour count; fluid/free_surface.hpp). Useful to check a geometry before a long run.
 #include "ryushi/case/time_scheme.hpp"
 
 namespace ryushi::cases {
@@ -9,7 +9,8 @@ namespace ryushi::cases {
 template <int dim>
 class ParticlesOnlyScheme final : public TimeScheme<dim> {
  public:
-  explicit ParticlesOnlyScheme(const io::CaseSpec& spec) : beta_(spec.mps.surface_threshold) {}
+  explicit ParticlesOnlyScheme(const io::CaseSpec& spec)
+      : beta_(spec.mps.surface_threshold), neighbor_beta_(spec.mps.surface_neighbor_threshold) {}
   void initialize(Context<dim>& ctx) override;
   bool transient() const override { return false; }
   Real step(Context<dim>&) override { return 0; }
@@ -17,6 +18,7 @@ class ParticlesOnlyScheme final : public TimeScheme<dim> {
 
  private:
   Real beta_;
+  Real neighbor_beta_;
   std::map<std::string, double> stats_;
 };
 

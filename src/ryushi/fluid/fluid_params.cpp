@@ -30,6 +30,7 @@ MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec) {
   for (int a = 0; a < dim && a < static_cast<int>(spec.simulation.gravity.size()); ++a)
     p.gravity[a] = spec.simulation.gravity[static_cast<std::size_t>(a)];
   p.beta = spec.mps.surface_threshold;
+  p.surface_neighbor_beta = spec.mps.surface_neighbor_threshold;
   const auto& f = spec.mps_fluid;
   p.pressure_source = f.pressure_source;
   p.pressure_gradient = f.pressure_gradient;

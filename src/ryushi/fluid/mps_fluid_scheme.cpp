@@ -29,10 +29,12 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 template <int dim>
-void update_number_density(cases::Context<dim>& ctx, Real beta) {
+void update_number_density(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params) {
   auto& n = ctx.particles.template get<field::NumberDensity>();
   operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
-  mark_free_surface<dim>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, beta});
+  const auto& lattice = ctx.number_density.lattice;
+  mark_free_surface<dim>(ctx.particles, FreeSurfaceParams{lattice.n0, params.beta, params.surface_neighbor_beta, lattice.neighbours},
+                         ctx.neighbors, ctx.number_density.re);
 }
 
 /// Puts the local particles in the Morton cell order of the neighbour search's grid (every
@@ -90,7 +92,7 @@ void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   ctx.particles.template add<field::NumberDensity>();
   attach_wall_motions<dim>(ctx.particles, motions_, ctx.time);
   ctx.update_neighbors();
-  update_number_density<dim>(ctx, params_.beta);
+  update_number_density<dim>(ctx, params_);
   for (int s = 0; s < params_.settle_steps; ++s) {
     advance(ctx, true);
     ++settle_steps_done_;
@@ -127,7 +129,7 @@ Real MpsFluidScheme<dim>::advance(cases::Context<dim>& ctx, bool settling) {
   seconds_neighbors_ += seconds_since(t0);
 
   t0 = Clock::now();
-  update_number_density<dim>(ctx, params_.beta);
+  update_number_density<dim>(ctx, params_);
   seconds_density_ += seconds_since(t0);
 
   t0 = Clock::now();

@@ -6,7 +6,7 @@
 //      order of the neighbour search (ParticleStore::permute); neighbours at x^k; viscosity +
 //      gravity explicit, prediction u*, x* (explicit_step.hpp);
 //   3. collision model (collision.hpp);
-//   4. neighbours at x*, number density n*_i (8), free surface n*_i < beta n0;
+//   4. neighbours at x*, number density n*_i (8), free surface n*_i < beta n0 (or by neighbour count);
 //   5. pressure source (pressure_source.hpp: "number_density" or "mixed") and the pressure
 //      Poisson equation over fluid + wall particles, solved by the linear-solver interface
 //      (pressure_poisson.hpp; cg_auto by default: Jacobi-CG or BoomerAMG-CG per step);

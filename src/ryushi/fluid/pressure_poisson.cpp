@@ -42,7 +42,8 @@ void for_each_pressure_link(const cases::Context<dim>& ctx, Index i, F&& f) {
   }
 }
 
-/// Roles: surface / unknown by number density, then (alpha = 0) the unknowns without a path to
+/// Roles: surface / unknown by number density (and, with the neighbour-count criterion, the
+/// fluid particles mark_free_surface flagged), then (alpha = 0) the unknowns without a path to
 /// a surface particle become isolated. Breadth-first from the unknowns next to the surface.
 template <int dim>
 void classify(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, PressureSystem& sys) {
@@ -50,12 +51,18 @@ void classify(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& nd = ctx.particles.template get<field::NumberDensity>();
   const Real threshold = params.beta * ctx.number_density.lattice.n0;
+  const bool by_count = params.surface_neighbor_beta > 0;
+  if (by_count && !ctx.particles.template has<field::FreeSurface>())
+    throw DomainError("assemble_pressure_system: the neighbour-count surface criterion needs the free-surface "
+                      "field (mark_free_surface first)");
+  const auto* flagged = by_count ? &ctx.particles.template get<field::FreeSurface>() : nullptr;
   sys.role.resize(static_cast<std::size_t>(n));
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
-    sys.role[k] = !has_pressure(kind[k])   ? PressureRole::none
-                  : nd[k] < threshold     ? PressureRole::surface
-                                          : PressureRole::unknown;
+    const bool surface = nd[k] < threshold || (flagged && kind[k] == Kind::fluid && (*flagged)[k] != 0);
+    sys.role[k] = !has_pressure(kind[k]) ? PressureRole::none
+                  : surface              ? PressureRole::surface
+                                         : PressureRole::unknown;
   });
   if (params.compressibility > 0) return;
   std::vector<std::uint8_t>& reached = sys.reached;

@@ -8,7 +8,9 @@
 // b_i from the pressure source (pressure_source.hpp), alpha the compressibility (0 = the
 // original incompressible form). Boundary conditions:
 //   - Dirichlet P = 0 at free-surface particles, fluid or wall, n*_i < beta n0 (a wall
-//     particle no fluid covers is a free surface too);
+//     particle no fluid covers is a free surface too), and with the neighbour-count criterion
+//     (MpsFluidParams::surface_neighbor_beta, free_surface.hpp) at the fluid particles
+//     mark_free_surface flagged;
 //   - dummy particles have no pressure and do not enter the sums (Neumann-like);
 //   - with alpha = 0, particles in a connected group without any Dirichlet neighbour (a
 //     closed wall block no fluid touches) have no pressure level: P = 0, left out.
@@ -34,7 +36,7 @@ namespace ryushi::fluid {
 /// The role of a particle in the pressure solve.
 enum class PressureRole : std::uint8_t {
   none,       ///< no pressure (dummy, solid, ...)
-  surface,    ///< Dirichlet P = 0: n*_i < beta n0
+  surface,    ///< Dirichlet P = 0: n*_i < beta n0 (or flagged by neighbour count)
   isolated,   ///< no path to a Dirichlet particle (alpha = 0 only): P = 0, left out
   unknown,    ///< a row of the system
 };

@@ -62,6 +62,11 @@ MpsSpec read_mps(TableReader& t) {
   m.surface_threshold = t.optional_quantity("surface_threshold", dims::none, m.surface_threshold);
   t.check(m.surface_threshold > 0 && m.surface_threshold < 1, "surface_threshold",
           fmt::format("must be in (0, 1) (got {})", m.surface_threshold));
+  if (t.has("surface_neighbor_threshold")) {
+    m.surface_neighbor_threshold = t.required_quantity("surface_neighbor_threshold", dims::none);
+    t.check(m.surface_neighbor_threshold > 0 && m.surface_neighbor_threshold <= 1, "surface_neighbor_threshold",
+            fmt::format("must be in (0, 1] (got {})", m.surface_neighbor_threshold));
+  }
   t.finish();
   return m;
 }

@@ -22,6 +22,15 @@ inline Real number_density_at(Index i, std::span<const Vec<dim>> x,
   return n;
 }
 
+/// N_i: the number of neighbours of i closer than re (the pairs with w > 0; the count of
+/// kernels::LatticeConstants::neighbours on the lattice).
+template <int dim>
+inline Index neighbor_count_at(Index i, std::span<const Vec<dim>> x, std::span<const Index> neighbours, Real re) {
+  Index count = 0;
+  for_each_weighted_neighbor<dim>(i, x, neighbours, re, [&](Index, const Vec<dim>&, Real, Real) { ++count; });
+  return count;
+}
+
 /// n_out[i] = n_i for the local particles i in [0, nl.size()).
 template <int dim>
 void number_density(std::span<const Vec<dim>> x, const neighbors::NeighborList& nl, Real re,

@@ -99,6 +99,25 @@ TEST(ParticleRun, MarksExactlyTheOuterLayerOfABlockAsFreeSurface) {
   fs::remove_all(out);
 }
 
+TEST(ParticleRun, NeighbourCountCriterionMarksTheRowsTheNumberDensityMisses) {
+  // Same block; N0 = 12 at re = 2.1 l0. The second ring misses one neighbour at 2 l0 (N = 11,
+  // n = 0.992 n0: never surface by n); its corners miss two (N = 10, n = 0.985 n0). The inner row
+  // (6 particles) has all 12.
+  auto count_with = [](const char* beta_n) {
+    const auto spec = io::parse_case(std::string(block_case) + "\n[mps]\nsurface_neighbor_threshold = " + beta_n + "\n",
+                                     "block.toml");
+    ParticleRun<2> run(spec);
+    RunOptions options;
+    options.output_dir = scratch(std::string("block_count_") + beta_n);
+    options.progress = false;
+    return run.run(options).summary.statistics.at("free_surface_particles");
+  };
+  EXPECT_EQ(count_with("0.95"), 26 + 18);  // 11 < 11.4: the whole second ring
+  EXPECT_EQ(count_with("0.85"), 26 + 4);   // 10 < 10.2 <= 11: its four corners only
+  EXPECT_EQ(count_with("0.8"), 26);        // 10 >= 9.6: as by n alone
+  EXPECT_EQ(count_with("1"), 26 + 18);     // every particle short of N0; the inner row is not
+}
+
 TEST(ParticleRun, ProbeOnAMissingFieldIsANamedError) {
   auto spec = io::parse_case(block_case, "block.toml", {"probes.surface.field=pressure"});
   ParticleRun<2> run(spec);

@@ -187,7 +187,8 @@ TEST(Shifting, LatticeStaysSurfaceShiftsAlongAndDisplacedParticleReturns) {
   auto mark = [&] {
     ctx.update_neighbors();
     operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(nd.data(), nd.size()));
-    mark_free_surface<2>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, 0.97});
+    mark_free_surface<2>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, 0.97}, ctx.neighbors,
+                         ctx.number_density.re);
   };
   // An interior particle of the lattice has grad C = 0: it does not move.
   const Index i = 6 * 12 + 6;

@@ -30,12 +30,18 @@ using ryushi::test::FinishedRun;
 
 FinishedRun run_case(const std::string& text, const std::string& name) { return ryushi::test::run_case_text(text, name); }
 
+/// The tank at the fixed step dt = 1 ms to `end_time`, `extra` appended.
+FinishedRun run_fixed_step(const std::string& gravity, const std::string& end_time, const std::string& extra,
+                           const std::string& name) {
+  std::string text = tank_case(gravity, end_time, extra);
+  text.replace(text.find("end_time"), 8, "time_step = 0.001\nend_time");
+  return run_case(text, name);
+}
+
 TEST(MpsFluidScheme, FluidAtRestWithoutGravityStaysAtRest) {
   // No gravity, no motion: the number-density source is zero up to round-off, so after 10
   // steps every particle is where it started and at rest (to round-off).
-  std::string text = tank_case("[0.0, 0.0]", "0.01");
-  text.replace(text.find("end_time"), 8, "time_step = 0.001\nend_time");
-  const auto f = run_case(text, "rest");
+  const auto f = run_fixed_step("[0.0, 0.0]", "0.01", "", "rest");
   const auto& s = f.ctx().particles;
   const auto& u = s.get<field::Velocity>();
   const auto& p = s.get<field::Pressure>();
@@ -46,13 +52,53 @@ TEST(MpsFluidScheme, FluidAtRestWithoutGravityStaysAtRest) {
   }
 }
 
+TEST(MpsFluidScheme, NeighbourCountCriterionAddsTheSecondRowBelowTheSurface) {
+  // The 10 x 10 tank without gravity, one step: by n < 0.97 n0 only the top row is free surface
+  // (10 particles). The second row misses one neighbour, at 2 l0 above (N = 11 of N0 = 12; the
+  // side walls fill the rest), so beta_N = 1 adds it and beta_N = 0.85 does not.
+  auto surface_with = [](const std::string& mps) {
+    const auto f = run_fixed_step("[0.0, 0.0]", "0.001", mps, "surface_count");
+    const auto& s = f.ctx().particles;
+    const auto& kind = s.get<field::ParticleKind>();
+    const auto& surface = s.get<field::FreeSurface>();
+    int marked = 0;
+    for (Index i = 0; i < s.local_count(); ++i) marked += kind[i] == Kind::fluid && surface[i] != 0;
+    return marked;
+  };
+  EXPECT_EQ(surface_with(""), 10);
+  EXPECT_EQ(surface_with("[mps]\nsurface_neighbor_threshold = 0.85\n"), 10);
+  EXPECT_EQ(surface_with("[mps]\nsurface_neighbor_threshold = 1\n"), 20);
+
+  // The pressure solve takes them as Dirichlet rows: under gravity (10 steps of 1 ms) the second
+  // row (y = 1.5 l0 below the top, 0.085 m) carries about rho g l0 ~ 100 Pa, and exactly 0 when
+  // flagged.
+  auto second_row_pressure = [](const std::string& mps) {
+    const auto f = run_fixed_step("[0.0, -9.81]", "0.01", mps, "surface_pressure");
+    const auto& s = f.ctx().particles;
+    const auto& kind = s.get<field::ParticleKind>();
+    const auto& x = s.get<field::Position>();
+    const auto& p = s.get<field::Pressure>();
+    Real smallest = 1e30, largest = 0;
+    for (Index i = 0; i < s.local_count(); ++i)
+      if (kind[i] == Kind::fluid && std::abs(x[i].y() - 0.085) < 0.003) {
+        smallest = std::min(smallest, p[i]);
+        largest = std::max(largest, p[i]);
+      }
+    return std::pair{smallest, largest};
+  };
+  const auto [low, high] = second_row_pressure("");
+  EXPECT_GT(low, 20.0);
+  EXPECT_LT(high, 300.0);
+  const auto [low_n, high_n] = second_row_pressure("[mps]\nsurface_neighbor_threshold = 1\n");
+  EXPECT_EQ(low_n, 0.0);
+  EXPECT_EQ(high_n, 0.0);
+}
+
 TEST(MpsFluidScheme, HydrostaticBottomPressureAfterFirstTenthSecond) {
   // 10 x 10 particles, H = 0.1 m, fixed dt = 1 ms, 0.1 s. The bottom row (y = l0/2) must carry
   // rho g (H - y) with the free surface between the top row (P = 0 there, y = H - l0/2) and
   // H: rho g (H - l0) < P < rho g H. (Longer runs grow spurious motion; see the fluid notes.)
-  std::string text = tank_case("[0.0, -9.81]", "0.1");
-  text.replace(text.find("end_time"), 8, "time_step = 0.001\nend_time");
-  const auto f = run_case(text, "hydrostatic");
+  const auto f = run_fixed_step("[0.0, -9.81]", "0.1", "", "hydrostatic");
   const auto& s = f.ctx().particles;
   const auto& kind = s.get<field::ParticleKind>();
   const auto& x = s.get<field::Position>();
