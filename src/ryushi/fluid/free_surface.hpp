@@ -1,9 +1,10 @@
 #pragma once
 // Free-surface detection by particle number density (Koshizuka & Oka 1996):
 //   particle i is on the free surface when n_i < beta * n0,
-// with beta = 0.97 in 2D (0.98 is often used in 3D), and optionally by neighbour count
-// (Tanaka & Masunaga 2010, J. Comput. Phys. 229, who use it with beta_N = 0.85 because the
-// count does not fluctuate with the spacing of the neighbours as n does):
+// with beta = 0.97 in 2D (0.98 is often used in 3D), and optionally by neighbour count (an
+// auxiliary criterion of later MPS work, e.g. Tanaka & Masunaga 2010, J. Comput. Phys. 229, as
+// we recall it: not checked against the paper, and references.md gives no value for beta_N, so
+// the case must set it; the count does not depend on how close the neighbours are, n does):
 //   also when N_i < beta_N * N0,
 // N_i the number of particles of any kind closer than re (the number density's radius) to i,
 // N0 that of an interior particle of the lattice (kernels::LatticeConstants::neighbours).
