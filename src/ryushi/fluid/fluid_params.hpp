@@ -16,6 +16,9 @@ struct MpsFluidParams {
   Real viscosity = 0;           ///< nu, m^2/s
   Vec<dim> gravity = Vec<dim>::Zero();  ///< m/s^2
   Real beta = 0.97;             ///< free surface where n_i < beta n0
+  /// outside_domain = "remove_fluid": the run stops once more than this fraction of the
+  /// initial fluid particles has been removed
+  Real max_fluid_removed = 0.05;
   Real surface_neighbor_beta = 0;  ///< also where N_i < this N0 (free_surface.hpp); 0 = off
   std::string pressure_source = "number_density";
   Real relaxation = 0.05;       ///< gamma of the mixed source (per step; see relaxation_time)

@@ -91,6 +91,8 @@ void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
   ctx.particles.template add<field::Pressure>();
   ctx.particles.template add<field::NumberDensity>();
   attach_wall_motions<dim>(ctx.particles, motions_, ctx.time);
+  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  fluid_initial_ = static_cast<Index>(std::count(kind.begin(), kind.begin() + ctx.particles.local_count(), Kind::fluid));
   ctx.update_neighbors();
   update_number_density<dim>(ctx, params_);
   for (int s = 0; s < params_.settle_steps; ++s) {
@@ -115,6 +117,12 @@ Real MpsFluidScheme<dim>::advance(cases::Context<dim>& ctx, bool settling) {
   // (simulation.outside_domain = "remove_fluid": what left the domain last step goes here, at
   // the start of the step, where no particle index is held.)
   fluid_removed_ += static_cast<double>(ctx.remove_fluid_outside_domain());
+  if (fluid_removed_ > params_.max_fluid_removed * static_cast<double>(fluid_initial_))
+    throw NumericalError(fmt::format(
+        "{}: {} of the {} fluid particles have left the domain and been removed, more than "
+        "simulation.max_fluid_removed = {:g} of them: the flow has most likely blown up (try a smaller "
+        "time_step; raise max_fluid_removed if the splash is real)",
+        when, fluid_removed_, fluid_initial_, params_.max_fluid_removed));
   if (params_.reorder_interval > 0 && ctx.step % params_.reorder_interval == 0) restore_spatial_order<dim>(ctx);
   ctx.update_neighbors();
   seconds_neighbors_ += seconds_since(t0);

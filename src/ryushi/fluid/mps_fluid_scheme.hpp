@@ -80,6 +80,7 @@ class MpsFluidScheme final : public cases::TimeScheme<dim> {
   double unknowns_max_ = 0;
   double collisions_ = 0;
   double fluid_removed_ = 0;       ///< fluid particles deleted outside the domain (outside_domain)
+  Index fluid_initial_ = 0;        ///< fluid particles at the start (max_fluid_removed)
   double stabilized_pairs_ = 0;
   double dt_min_ = 0, dt_max_ = 0;
   double seconds_neighbors_ = 0, seconds_explicit_ = 0, seconds_density_ = 0, seconds_assembly_ = 0;

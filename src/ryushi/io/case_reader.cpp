@@ -39,6 +39,9 @@ SimulationSpec read_simulation(TableReader& t, const std::string& default_name) 
           fmt::format("{} exceeds end_time {}", s.time_step, s.end_time));
   s.domain_min = t.required_vector("domain_min", dims::length, d);
   s.outside_domain = t.optional_choice("outside_domain", {"error", "remove_fluid"}, "error");
+  s.max_fluid_removed = t.optional_quantity("max_fluid_removed", dims::none, s.max_fluid_removed);
+  t.check(s.max_fluid_removed >= 0 && s.max_fluid_removed <= 1, "max_fluid_removed",
+          fmt::format("must be in [0, 1] (a fraction of the fluid particles; got {})", s.max_fluid_removed));
   s.domain_max = t.required_vector("domain_max", dims::length, d);
   for (int i = 0; i < d; ++i)
     t.check(s.domain_min[i] < s.domain_max[i], "domain_max",

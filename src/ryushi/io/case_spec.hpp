@@ -140,6 +140,9 @@ struct SimulationSpec {
   /// "error": a particle leaving the domain stops the run naming it; "remove_fluid": a fluid
   /// particle leaving it is deleted (splash thrown out of an open tank), any other is an error
   std::string outside_domain = "error";
+  /// with "remove_fluid": the largest fraction of the initial fluid particles that may be
+  /// removed before the run stops (more usually means the flow blew up)
+  Real max_fluid_removed = 0.05;
   Point gravity;                 ///< m/s^2; default zero
 };
 

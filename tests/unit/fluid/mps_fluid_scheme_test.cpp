@@ -170,6 +170,17 @@ TEST(MpsFluidScheme, SplashLeavingTheDomainStopsTheRunOrIsRemoved) {
     EXPECT_LT(x[i].x(), 0.11) << "particle " << i;  // only the tank's water is left
   }
   EXPECT_EQ(fluid, 100);
+  // The four are 3.8 % of the 104 fluid particles: within the default max_fluid_removed (5 %),
+  // but a limit of 2 % (2.08 particles) stops the run when the second pair leaves, naming the key.
+  text.replace(text.find("domain_min"), 10, "max_fluid_removed = 0.02\ndomain_min");
+  try {
+    run_case(text, "splash_limit");
+    FAIL() << "expected NumericalError";
+  } catch (const NumericalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("4 of the 104 fluid particles have left the domain"), std::string::npos) << what;
+    EXPECT_NE(what.find("simulation.max_fluid_removed = 0.02"), std::string::npos) << what;
+  }
 }
 
 TEST(MpsFluidScheme, OnlyFluidWithFinitePositionIsRemovedOutsideTheDomain) {
