@@ -17,9 +17,10 @@ Index mark_free_surface(ParticleStore<dim>& particles, const FreeSurfaceParams& 
   const bool by_count = params.neighbor_beta > 0;
   const std::span<const Vec<dim>> positions(x.data(), x.size());
   return parallel_sum(particles.local_count(), Index{0}, [&](Index i) -> Index {
-    bool on_surface = kind[i] == Kind::fluid && n[i] < threshold;
-    if (!on_surface && by_count && kind[i] == Kind::fluid)
-      on_surface = operators::neighbor_count_at<dim>(i, positions, neighbors.of(i), re) < count_threshold;
+    const bool on_surface =
+        kind[i] == Kind::fluid &&
+        (n[i] < threshold ||
+         (by_count && operators::neighbor_count_at<dim>(i, positions, neighbors.of(i), re) < count_threshold));
     surface[i] = on_surface ? 1 : 0;
     return on_surface ? 1 : 0;
   });
