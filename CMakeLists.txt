@@ -69,6 +69,13 @@ add_executable(ryushi apps/ryushi/main.cpp)
 target_link_libraries(ryushi PRIVATE ryushi_lib CLI11::CLI11)
 target_compile_definitions(ryushi PRIVATE RYUSHI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Fixtures shared by the tests and the benchmarks (model linear systems), not part of the library.
+if(RYUSHI_BUILD_TESTS OR RYUSHI_BUILD_BENCH)
+  add_library(ryushi_test_support STATIC tests/support/model_problems.cpp)
+  target_include_directories(ryushi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(ryushi_test_support PUBLIC ryushi_lib)
+endif()
+
 if(RYUSHI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -2,7 +2,7 @@
 find_package(benchmark REQUIRED)
 foreach(name bench_neighbors bench_operators bench_stream bench_linsolve)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ryushi_lib benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE ryushi_lib ryushi_test_support benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 

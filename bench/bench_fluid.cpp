@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/case/particle_setup.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
@@ -53,8 +53,8 @@ using Clock = std::chrono::steady_clock;
 using Options = std::map<std::string, std::string>;
 
 template <int dim>
-cases::Radius make_radius(Real re_over_l0, Real l0) {
-  return cases::Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
+scheme::Radius make_radius(Real re_over_l0, Real l0) {
+  return scheme::Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
 }
 
 template <int dim>
@@ -103,15 +103,10 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   const auto t_init = Clock::now();
   auto setup = cases::build_particles<dim>(spec);
   const auto& m = spec.mps;
-  cases::Context<dim> ctx{std::move(setup.particles),
-                          neighbors::NeighborSearch<dim>(cases::domain_box<dim>(spec), cases::neighbor_radius(spec)),
-                          {},
-                          l0,
-                          make_radius<dim>(m.re_number_density, l0),
-                          make_radius<dim>(m.re_gradient, l0),
-                          make_radius<dim>(m.re_laplacian, l0),
-                          0,
-                          0};
+  scheme::Context<dim> ctx(std::move(setup.particles),
+                           neighbors::NeighborSearch<dim>(cases::domain_box<dim>(spec), cases::neighbor_radius(spec)),
+                           l0, make_radius<dim>(m.re_number_density, l0), make_radius<dim>(m.re_gradient, l0),
+                           make_radius<dim>(m.re_laplacian, l0));
   auto params = fluid::fluid_params<dim>(spec);
   if (kv.count("strong_threshold")) params.solver.amg_strong_threshold = std::stod(get("strong_threshold", ""));
   if (kv.count("aggressive_levels")) params.solver.amg_aggressive_levels = std::stoi(get("aggressive_levels", ""));

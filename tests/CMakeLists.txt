@@ -9,7 +9,7 @@ foreach(dir ${unit_dirs})
     file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(test_sources)
       add_executable(test_${concern} ${test_sources})
-      target_link_libraries(test_${concern} PRIVATE ryushi_lib GTest::gtest GTest::gtest_main)
+      target_link_libraries(test_${concern} PRIVATE ryushi_lib ryushi_test_support GTest::gtest GTest::gtest_main)
       target_include_directories(test_${concern} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(test_${concern} PRIVATE
         RYUSHI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

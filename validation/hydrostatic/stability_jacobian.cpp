@@ -16,7 +16,7 @@
 // steps of the settle run instead of the Jacobian.
 #include <cstdio>
 #include <Eigen/Eigenvalues>
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
 #include "ryushi/fluid/collision.hpp"
 #include "ryushi/fluid/dynamic_stabilization.hpp"
@@ -34,7 +34,7 @@ using namespace ryushi; using namespace ryushi::fluid;
 // max-norm distance to the cavity [0, W] x [0, Ytop]: wall <= 2 l0, dummy <= 4 l0), fluid in
 // [0, nx l0] x [0, H], H = ny l0 (square) or ny_hex rows a sqrt(3)/2 (hexagonal, LATTICE=hexagonal;
 // ny_hex = round(ny l0 / row spacing) = 11 for ny = 10). n0, lambda0 of the same packing.
-cases::Context<2> tank(int nx, int ny, Real l0, int top, kernels::Packing packing) {
+scheme::Context<2> tank(int nx, int ny, Real l0, int top, kernels::Packing packing) {
   ParticleStore<2> store;
   const auto lattice = kernels::packing_lattice<2>(packing, l0);
   const Real W = nx * l0, row = lattice.step[1];
@@ -52,15 +52,15 @@ cases::Context<2> tank(int nx, int ny, Real l0, int top, kernels::Packing packin
     else if (d <= 4 * l0 + tol) store.add_particle(x, Kind::dummy, 0);
   });
   store.add<field::Velocity>(); store.add<field::Pressure>(); store.add<field::NumberDensity>();
-  auto radius = [&](Real r) { return cases::Radius{r * l0, kernels::lattice_constants<2>(r, l0, packing)}; };
+  auto radius = [&](Real r) { return scheme::Radius{r * l0, kernels::lattice_constants<2>(r, l0, packing)}; };
   neighbors::DomainBox<2> box; box.min = Vec<2>(-10 * l0, -10 * l0); box.max = Vec<2>((nx + 10) * l0, (ny + top + 10) * l0);
-  cases::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0, radius(2.1), radius(getenv("REGRAD") ? atof(getenv("REGRAD")) : 2.1), radius(getenv("RELAP") ? atof(getenv("RELAP")) : 4.0), 0, 0};
+  scheme::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0, radius(2.1), radius(getenv("REGRAD") ? atof(getenv("REGRAD")) : 2.1), radius(getenv("RELAP") ? atof(getenv("RELAP")) : 4.0), 0, 0};
   ctx.update_neighbors();
   return ctx;
 }
 struct Stepper {
   MpsFluidParams<2> params; std::unique_ptr<PressureSource<2>> source; std::unique_ptr<linsolve::LinearSolver> solver;
-  void step(cases::Context<2>& ctx, Real dt) {
+  void step(scheme::Context<2>& ctx, Real dt) {
     ctx.update_neighbors(); predict<2>(ctx, params, dt); collide<2>(ctx, params, dt); ctx.update_neighbors();
     auto& n = ctx.particles.get<field::NumberDensity>();
     operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
@@ -79,7 +79,7 @@ struct Stepper {
   // HS=1: Khayyer & Gotoh 2009 higher-order source b_i = -rho/(n0 dt) sum_j re/r^3 (x_ij . u_ij) at the
   // number-density radius (replaces the source); HS=2: plus the error compensation of Khayyer &
   // Gotoh 2011 (ECS-like): + |dt/n0 Dn/Dt| rho/dt^2 (n* - n0)/n0 (each weighted by the other's size).
-  void higher_order_source(cases::Context<2>& ctx, Real dt, std::vector<Real>& b) {
+  void higher_order_source(scheme::Context<2>& ctx, Real dt, std::vector<Real>& b) {
     const auto& kind = ctx.particles.get<field::ParticleKind>(); const auto& u = ctx.particles.get<field::Velocity>();
     const auto& nd = ctx.particles.get<field::NumberDensity>(); const auto x = ctx.positions();
     const Real re = ctx.number_density.re, n0 = ctx.number_density.lattice.n0, rho = params.density;
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     if (getenv("SETTLE_N0")) {  // n0 (each radius) = mean n_i of the fluid particles deeper than re below the top
       const auto& x = ctx.particles.get<field::Position>();
       Real top = -1e9; for (Index i = 0; i < ctx.particles.local_count(); ++i) if (kind0[i] == Kind::fluid) top = std::max(top, x[i].y());
-      for (cases::Radius* r : {&ctx.number_density, &ctx.gradient, &ctx.laplacian}) {
+      for (scheme::Radius* r : {&ctx.number_density, &ctx.gradient, &ctx.laplacian}) {
         Real sum = 0, sum_r2 = 0; int c = 0;
         for (Index i = 0; i < ctx.particles.local_count(); ++i) {
           if (kind0[i] != Kind::fluid || x[i].y() > top - r->re) continue;
@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
   const auto& kind = ctx.particles.get<field::ParticleKind>();
   std::vector<Index> fl; for (Index i = 0; i < ctx.particles.local_count(); ++i) if (kind[i] == Kind::fluid) fl.push_back(i);
   const int m = 4 * fl.size();
-  auto pack = [&](const cases::Context<2>& c) { Eigen::VectorXd v(m); const auto& x = c.particles.get<field::Position>(); const auto& u = c.particles.get<field::Velocity>();
+  auto pack = [&](const scheme::Context<2>& c) { Eigen::VectorXd v(m); const auto& x = c.particles.get<field::Position>(); const auto& u = c.particles.get<field::Velocity>();
     for (size_t a = 0; a < fl.size(); ++a) { v[4*a] = x[fl[a]].x()/l0; v[4*a+1] = x[fl[a]].y()/l0; v[4*a+2] = u[fl[a]].x()*dt/l0; v[4*a+3] = u[fl[a]].y()*dt/l0; } return v; };
   auto& X = ctx.particles.get<field::Position>(); auto& U = ctx.particles.get<field::Velocity>(); auto& P = ctx.particles.get<field::Pressure>();
   const auto X0 = X; const auto U0 = U; const auto P0 = P;

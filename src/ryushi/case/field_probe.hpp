@@ -6,7 +6,7 @@
 // The region is evaluated at each sample, so moving particles are followed.
 #include <string>
 
-#include "ryushi/case/probe.hpp"
+#include "ryushi/scheme/probe.hpp"
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/geometry/region.hpp"
 #include "ryushi/io/case_spec.hpp"
@@ -16,12 +16,12 @@ namespace ryushi::cases {
 enum class Statistic { mean, min, max, sum, count };
 
 template <int dim>
-class FieldProbe final : public Probe<dim> {
+class FieldProbe final : public scheme::Probe<dim> {
  public:
   FieldProbe(const io::ProbeSpec& spec, const std::map<std::string, int>& body_ids, Real tolerance);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"value"}; }
-  std::vector<double> sample(const Context<dim>& ctx) override { return {sample(ctx.particles)}; }
+  std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {sample(ctx.particles)}; }
   /// The statistic now; NaN for mean/min/max over an empty selection. Throws InputError naming
   /// the probe if the field does not exist in the store.
   double sample(const ParticleStore<dim>& particles) const;

@@ -4,7 +4,9 @@
 
 #include <iostream>
 
+#include "ryushi/case/probe_registry.hpp"
 #include "ryushi/case/progress.hpp"
+#include "ryushi/case/scheme_registry.hpp"
 #include "ryushi/core/check_finite.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/geometry/region.hpp"
@@ -16,8 +18,8 @@ namespace ryushi::cases {
 namespace {
 
 template <int dim>
-Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
-  return Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0, packing)};
+scheme::Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
+  return scheme::Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0, packing)};
 }
 
 /// The packing n0 and lambda0 are taken from: that of the fluid and solid bodies (walls follow
@@ -37,22 +39,13 @@ kernels::Packing reference_packing(const io::CaseSpec& spec) {
 }
 
 template <int dim>
-Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
+scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
   const Real l0 = spec.simulation.particle_spacing;
   const auto& m = spec.mps;
   const kernels::Packing packing = reference_packing(spec);
-  return Context<dim>{std::move(particles),
-                      neighbors::NeighborSearch<dim>(domain_box<dim>(spec), neighbor_radius(spec),
-                                                     spec.simulation.outside_domain == "remove_fluid"
-                                                         ? neighbors::OutsidePolicy::exclude
-                                                         : neighbors::OutsidePolicy::error),
-                      {},
-                      l0,
-                      make_radius<dim>(m.re_number_density, l0, packing),
-                      make_radius<dim>(m.re_gradient, l0, packing),
-                      make_radius<dim>(m.re_laplacian, l0, packing),
-                      0,
-                      0};
+  return scheme::Context<dim>(std::move(particles), neighbors::NeighborSearch<dim>(domain_box<dim>(spec), neighbor_radius(spec)),
+                              l0, make_radius<dim>(m.re_number_density, l0, packing),
+                              make_radius<dim>(m.re_gradient, l0, packing), make_radius<dim>(m.re_laplacian, l0, packing));
 }
 
 }  // namespace
@@ -65,7 +58,7 @@ ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec) : spec_(spec), ctx_([&] 
 }()) {
   scheme_ = make_scheme<dim>(spec_);
   const auto ids = geometry::body_ids(spec_);
-  const ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity, &spec_};
+  const scheme::ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity, &spec_};
   for (const auto& p : spec_.probes) probes_.push_back(make_probe<dim>(p, setup));
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // ParticleRun<dim>: a Simulation over one particle store: the time loop, the output cadence
 // (VTU snapshots + PVD series, probe CSVs, the run summary) and the progress line. The physics
-// is the TimeScheme named by the case.
+// is the scheme::TimeScheme named by the case.
 //
 // Cadence: snapshots at t = 0, at the first step at or after each multiple of output.interval
 // and at the last step; probes likewise with output.probe_interval (0: every step; unset: with
@@ -9,10 +9,10 @@
 #include <memory>
 #include <vector>
 
-#include "ryushi/case/probe.hpp"
 #include "ryushi/case/particle_setup.hpp"
 #include "ryushi/case/simulation.hpp"
-#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/scheme/probe.hpp"
+#include "ryushi/scheme/time_scheme.hpp"
 
 namespace ryushi::cases {
 
@@ -25,14 +25,14 @@ class ParticleRun final : public Simulation {
   std::string describe() const override;
   RunResult run(const RunOptions& options) override;
 
-  const Context<dim>& context() const { return ctx_; }
+  const scheme::Context<dim>& context() const { return ctx_; }
 
  private:
   io::CaseSpec spec_;
   std::vector<geometry::GenerationReport> body_reports_;
-  Context<dim> ctx_;
-  std::unique_ptr<TimeScheme<dim>> scheme_;
-  std::vector<std::unique_ptr<Probe<dim>>> probes_;
+  scheme::Context<dim> ctx_;
+  std::unique_ptr<scheme::TimeScheme<dim>> scheme_;
+  std::vector<std::unique_ptr<scheme::Probe<dim>>> probes_;
 };
 
 }  // namespace ryushi::cases

@@ -6,7 +6,7 @@
 namespace ryushi::cases {
 
 template <int dim>
-void ParticlesOnlyScheme<dim>::initialize(Context<dim>& ctx) {
+void ParticlesOnlyScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   ctx.update_neighbors();
   auto& n = ctx.particles.template add<field::NumberDensity>();
   operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re,

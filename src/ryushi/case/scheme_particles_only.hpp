@@ -2,18 +2,19 @@
 // Solver "none": no time march. Builds the particles, then computes the MPS diagnostics that
 // every later solver starts from: number density n_i (8) at re_number_density and the
 // free-surface flag (n_i < beta n0, or the neighbour count; fluid/free_surface.hpp). Useful to check a geometry before a long run.
-#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/io/case_spec.hpp"
+#include "ryushi/scheme/time_scheme.hpp"
 
 namespace ryushi::cases {
 
 template <int dim>
-class ParticlesOnlyScheme final : public TimeScheme<dim> {
+class ParticlesOnlyScheme final : public scheme::TimeScheme<dim> {
  public:
   explicit ParticlesOnlyScheme(const io::CaseSpec& spec)
       : beta_(spec.mps.surface_threshold), neighbor_beta_(spec.mps.surface_neighbor_threshold) {}
-  void initialize(Context<dim>& ctx) override;
+  void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
-  Real step(Context<dim>&) override { return 0; }
+  Real step(scheme::Context<dim>&) override { return 0; }
   std::map<std::string, double> statistics() const override { return stats_; }
 
  private:

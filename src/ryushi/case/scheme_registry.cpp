@@ -2,7 +2,7 @@
 #include <fmt/ranges.h>
 
 #include "ryushi/case/scheme_particles_only.hpp"
-#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/case/scheme_registry.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/fluid/mps_fluid_scheme.hpp"
 #include "ryushi/structure/static_solid_scheme.hpp"
@@ -34,7 +34,7 @@ std::vector<std::string> scheme_names() {
 }
 
 template <int dim>
-std::unique_ptr<TimeScheme<dim>> make_scheme(const io::CaseSpec& spec) {
+std::unique_ptr<scheme::TimeScheme<dim>> make_scheme(const io::CaseSpec& spec) {
   const auto& r = registry<dim>();
   auto it = r.find(spec.simulation.solver);
   if (it == r.end())
@@ -43,7 +43,7 @@ std::unique_ptr<TimeScheme<dim>> make_scheme(const io::CaseSpec& spec) {
   return it->second(spec);
 }
 
-template std::unique_ptr<TimeScheme<2>> make_scheme<2>(const io::CaseSpec&);
-template std::unique_ptr<TimeScheme<3>> make_scheme<3>(const io::CaseSpec&);
+template std::unique_ptr<scheme::TimeScheme<2>> make_scheme<2>(const io::CaseSpec&);
+template std::unique_ptr<scheme::TimeScheme<3>> make_scheme<3>(const io::CaseSpec&);
 
 }  // namespace ryushi::cases

@@ -13,14 +13,14 @@
 #include <cmath>
 #include <vector>
 
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/core/parallel.hpp"
 
 namespace ryushi::fluid {
 
 /// rule(v_n, r_ij) -> s_ij.
 template <int dim, class Rule>
-Index correct_close_pairs(cases::Context<dim>& ctx, Real distance, Real dt, Rule&& rule) {
+Index correct_close_pairs(scheme::Context<dim>& ctx, Real distance, Real dt, Rule&& rule) {
   if (!(distance > 0)) return 0;
   auto& store = ctx.particles;
   const Index n = store.local_count();

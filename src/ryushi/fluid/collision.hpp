@@ -12,7 +12,7 @@
 // Every particle sums its own corrections over its pairs from the velocities before the
 // stage (each particle writes only to itself). Dummies do not collide (they sit behind walls).
 // The pair loop is correct_close_pairs (close_pairs.hpp), shared with the dynamic stabilization.
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {
@@ -20,6 +20,6 @@ namespace ryushi::fluid {
 /// Applies the model to the fluid particles; returns the number of colliding pairs seen from
 /// fluid particles (a fluid-fluid pair counts twice). Uses ctx.neighbors at any nearby positions.
 template <int dim>
-Index collide(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
+Index collide(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
 
 }  // namespace ryushi::fluid

@@ -15,7 +15,7 @@
 // rest state; it caps the growth of the rearranging motion once particles come closer than d
 // (validation/hydrostatic/README.md, fifth slice). The pair loop is correct_close_pairs
 // (close_pairs.hpp), shared with the collision model.
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {
@@ -24,6 +24,6 @@ namespace ryushi::fluid {
 /// the number of corrected (i, j) pairs counted from each fluid side. Uses ctx.neighbors (any
 /// list that holds every pair closer than d).
 template <int dim>
-Index stabilize_pairs(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
+Index stabilize_pairs(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
 
 }  // namespace ryushi::fluid

@@ -6,7 +6,7 @@
 namespace ryushi::fluid {
 
 template <int dim>
-void predict(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt) {
+void predict(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt) {
   auto& store = ctx.particles;
   const Index n = store.local_count();
   auto& x = store.template get<field::Position>();
@@ -36,7 +36,7 @@ void predict(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
   });
 }
 
-template void predict<2>(cases::Context<2>&, const MpsFluidParams<2>&, Real);
-template void predict<3>(cases::Context<3>&, const MpsFluidParams<3>&, Real);
+template void predict<2>(scheme::Context<2>&, const MpsFluidParams<2>&, Real);
+template void predict<3>(scheme::Context<3>&, const MpsFluidParams<3>&, Real);
 
 }  // namespace ryushi::fluid

@@ -8,13 +8,13 @@
 //   <lap u>_i = 2d/(lambda0 n0) * sum_{j fluid or wall} (u_j - u_i) w(r_ij),
 // wall particles entering with their own velocity (no slip); dummies do not enter.
 // Only fluid particles change.
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {
 
 /// Needs field::Velocity. Uses ctx.neighbors (built at the current positions).
 template <int dim>
-void predict(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
+void predict(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
 
 }  // namespace ryushi::fluid

@@ -31,6 +31,7 @@ MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec) {
     p.gravity[a] = spec.simulation.gravity[static_cast<std::size_t>(a)];
   p.beta = spec.mps.surface_threshold;
   p.surface_neighbor_beta = spec.mps.surface_neighbor_threshold;
+  p.remove_fluid_outside_domain = spec.simulation.outside_domain == "remove_fluid";
   p.max_fluid_removed = spec.simulation.max_fluid_removed;
   const auto& f = spec.mps_fluid;
   p.pressure_source = f.pressure_source;

@@ -16,7 +16,10 @@ struct MpsFluidParams {
   Real viscosity = 0;           ///< nu, m^2/s
   Vec<dim> gravity = Vec<dim>::Zero();  ///< m/s^2
   Real beta = 0.97;             ///< free surface where n_i < beta n0
-  /// outside_domain = "remove_fluid": the run stops once more than this fraction of the
+  /// simulation.outside_domain = "remove_fluid": fluid particles that leave the domain are
+  /// removed (outside_domain.hpp) instead of stopping the run
+  bool remove_fluid_outside_domain = false;
+  /// with remove_fluid_outside_domain: the run stops once more than this fraction of the
   /// initial fluid particles has been removed
   Real max_fluid_removed = 0.05;
   Real surface_neighbor_beta = 0;  ///< also where N_i < this N0 (free_surface.hpp); 0 = off

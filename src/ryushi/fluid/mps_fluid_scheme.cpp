@@ -13,6 +13,7 @@
 #include "ryushi/fluid/dynamic_stabilization.hpp"
 #include "ryushi/fluid/explicit_step.hpp"
 #include "ryushi/fluid/free_surface.hpp"
+#include "ryushi/fluid/outside_domain.hpp"
 #include "ryushi/fluid/pressure_gradient.hpp"
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/shifting.hpp"
@@ -29,7 +30,7 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 template <int dim>
-void update_number_density(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params) {
+void update_number_density(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params) {
   auto& n = ctx.particles.template get<field::NumberDensity>();
   operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
   const auto& lattice = ctx.number_density.lattice;
@@ -40,17 +41,17 @@ void update_number_density(cases::Context<dim>& ctx, const MpsFluidParams<dim>& 
 /// Puts the local particles in the Morton cell order of the neighbour search's grid (every
 /// field moves with them); nothing happens when they are in that order already.
 template <int dim>
-void restore_spatial_order(cases::Context<dim>& ctx) {
+void restore_spatial_order(scheme::Context<dim>& ctx) {
   if (ctx.particles.halo_count() != 0) return;
   const auto order = neighbors::spatial_order<dim>(ctx.positions(), ctx.search.grid());
   bool identity = true;
   for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == static_cast<Index>(k);
-  if (!identity) ctx.particles.permute(order);
+  if (!identity) ctx.reorder(order);
 }
 
 /// NumericalError naming the first fluid particle with a non-finite position, velocity or pressure.
 template <int dim>
-void check_fluid_finite(const cases::Context<dim>& ctx, long step, Real time) {
+void check_fluid_finite(const scheme::Context<dim>& ctx, long step, Real time) {
   const auto& s = ctx.particles;
   const auto& kind = s.template get<field::ParticleKind>();
   const auto& x = s.template get<field::Position>();
@@ -86,11 +87,12 @@ MpsFluidScheme<dim>::MpsFluidScheme(MpsFluidParams<dim> params, std::vector<Wall
       motions_(std::move(motions)) {}
 
 template <int dim>
-void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
+void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   ctx.particles.template add<field::Velocity>();
   ctx.particles.template add<field::Pressure>();
   ctx.particles.template add<field::NumberDensity>();
   attach_wall_motions<dim>(ctx.particles, motions_, ctx.time);
+  if (params_.remove_fluid_outside_domain) let_fluid_leave_domain<dim>(ctx);
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   fluid_initial_ = static_cast<Index>(std::count(kind.begin(), kind.begin() + ctx.particles.local_count(), Kind::fluid));
   ctx.update_neighbors();
@@ -102,12 +104,12 @@ void MpsFluidScheme<dim>::initialize(cases::Context<dim>& ctx) {
 }
 
 template <int dim>
-Real MpsFluidScheme<dim>::step(cases::Context<dim>& ctx) {
+Real MpsFluidScheme<dim>::step(scheme::Context<dim>& ctx) {
   return advance(ctx, false);
 }
 
 template <int dim>
-Real MpsFluidScheme<dim>::advance(cases::Context<dim>& ctx, bool settling) {
+Real MpsFluidScheme<dim>::advance(scheme::Context<dim>& ctx, bool settling) {
   const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time, settling ? 0 : max_wall_speed<dim>(motions_));
   const std::string when = settling ? fmt::format("settle step {} (before t = 0)", settle_steps_done_ + 1)
                                     : fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
@@ -116,7 +118,7 @@ Real MpsFluidScheme<dim>::advance(cases::Context<dim>& ctx, bool settling) {
   if (!settling) move_walls<dim>(ctx.particles, motions_, ctx.time + dt);
   // (simulation.outside_domain = "remove_fluid": what left the domain last step goes here, at
   // the start of the step, where no particle index is held.)
-  fluid_removed_ += static_cast<double>(ctx.remove_fluid_outside_domain());
+  fluid_removed_ += static_cast<double>(remove_fluid_outside_domain<dim>(ctx));
   if (fluid_removed_ > params_.max_fluid_removed * static_cast<double>(fluid_initial_))
     throw NumericalError(fmt::format(
         "{}: {} of the {} fluid particles have left the domain and been removed, more than "

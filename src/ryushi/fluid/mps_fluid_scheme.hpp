@@ -33,7 +33,7 @@
 // correction (gradient, velocity/position update, shifting, finiteness check).
 #include <memory>
 
-#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/scheme/time_scheme.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/pressure_source.hpp"
@@ -43,7 +43,7 @@
 namespace ryushi::fluid {
 
 template <int dim>
-class MpsFluidScheme final : public cases::TimeScheme<dim> {
+class MpsFluidScheme final : public scheme::TimeScheme<dim> {
  public:
   /// InputError for a case the fluid cannot run (no fluid body, not a fluid material, a bad
   /// wall motion, ...).
@@ -51,9 +51,9 @@ class MpsFluidScheme final : public cases::TimeScheme<dim> {
   /// From settings gathered and adjusted by the caller (benchmarks, tests), with the wall
   /// motions (wall_motions(spec)) if any.
   explicit MpsFluidScheme(MpsFluidParams<dim> params, std::vector<WallMotion<dim>> motions = {});
-  void initialize(cases::Context<dim>& ctx) override;
+  void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return true; }
-  Real step(cases::Context<dim>& ctx) override;
+  Real step(scheme::Context<dim>& ctx) override;
   std::map<std::string, double> statistics() const override;
 
   /// The report of the last pressure solve.
@@ -61,7 +61,7 @@ class MpsFluidScheme final : public cases::TimeScheme<dim> {
 
  private:
   /// Steps 1-7; `settling`: walls fixed, fluid velocities zeroed after, no statistics.
-  Real advance(cases::Context<dim>& ctx, bool settling);
+  Real advance(scheme::Context<dim>& ctx, bool settling);
 
   MpsFluidParams<dim> params_;
   std::unique_ptr<PressureSource<dim>> source_;

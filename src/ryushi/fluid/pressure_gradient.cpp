@@ -10,7 +10,7 @@
 namespace ryushi::fluid {
 
 template <int dim>
-Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i, Real pi) {
+Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i, Real pi) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& p = ctx.particles.template get<field::Pressure>();
   Vec<dim> g = Vec<dim>::Zero();
@@ -30,7 +30,7 @@ Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
 }
 
 template <int dim>
-Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
+Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
   return corrected_pressure_gradient_at<dim>(ctx, i, ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)]);
 }
 
@@ -46,7 +46,7 @@ struct PressureSums {
 };
 
 template <int dim>
-PressureSums<dim> pressure_sums_at(const cases::Context<dim>& ctx, Index i) {
+PressureSums<dim> pressure_sums_at(const scheme::Context<dim>& ctx, Index i) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& p = ctx.particles.template get<field::Pressure>();
   PressureSums<dim> s;
@@ -67,14 +67,14 @@ PressureSums<dim> pressure_sums_at(const cases::Context<dim>& ctx, Index i) {
 }
 
 template <int dim>
-Vec<dim> pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
+Vec<dim> pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
   // sum (P_j - P^_i) f_ij = sum P_j f_ij - P^_i sum f_ij (round-off ~1e-16 of sum |P_j f_ij|).
   const auto s = pressure_sums_at<dim>(ctx, i);
   return (Real(dim) / ctx.gradient.lattice.n0) * (s.weighted - s.p_min * s.moment);
 }
 
 template <int dim>
-Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i) {
+Vec<dim> symmetric_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
   // sum (P_i + P_j) f_ij over fluid and wall j, plus 2 P_i f_ij over dummy j (which take P_i,
   // so that a particle next to the wall sees the zeroth moment of a full neighbourhood).
   const auto s = pressure_sums_at<dim>(ctx, i);
@@ -83,7 +83,7 @@ Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i)
 }
 
 template <int dim>
-MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i) {
+MomentMatrix<dim> moment_matrix_at(const scheme::Context<dim>& ctx, Index i) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   MomentMatrix<dim> m = MomentMatrix<dim>::Zero();
   operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
@@ -97,7 +97,7 @@ MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i) {
 /// The mean of own_of(j) over fluid particle i and its fluid neighbours at re_gradient, for
 /// every local particle (T{} for the others); own_of is evaluated once per fluid particle.
 template <int dim, class T, class Own>
-std::vector<T> neighbourhood_means(const cases::Context<dim>& ctx, const T& zero, Own own_of) {
+std::vector<T> neighbourhood_means(const scheme::Context<dim>& ctx, const T& zero, Own own_of) {
   const Index n = ctx.particles.local_count();
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   std::vector<T> own(static_cast<std::size_t>(n), zero);
@@ -124,24 +124,24 @@ std::vector<T> neighbourhood_means(const cases::Context<dim>& ctx, const T& zero
 }
 
 template <int dim>
-std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx) {
+std::vector<MomentMatrix<dim>> mean_moment_matrices(const scheme::Context<dim>& ctx) {
   return neighbourhood_means<dim>(ctx, MomentMatrix<dim>(MomentMatrix<dim>::Zero()),
                                   [&](Index i) { return moment_matrix_at<dim>(ctx, i); });
 }
 
 template <int dim>
-Vec<dim> zeroth_moment_at(const cases::Context<dim>& ctx, Index i) {
+Vec<dim> zeroth_moment_at(const scheme::Context<dim>& ctx, Index i) {
   const auto s = pressure_sums_at<dim>(ctx, i);
   return s.moment + s.dummy_moment;
 }
 
 template <int dim>
-std::vector<Vec<dim>> mean_zeroth_moments(const cases::Context<dim>& ctx) {
+std::vector<Vec<dim>> mean_zeroth_moments(const scheme::Context<dim>& ctx) {
   return neighbourhood_means<dim>(ctx, Vec<dim>(Vec<dim>::Zero()), [&](Index i) { return zeroth_moment_at<dim>(ctx, i); });
 }
 
 template <int dim>
-Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
+Vec<dim> symmetric_corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i,
                                                   const MomentMatrix<dim>& mean_moment, const Vec<dim>& mean_zeroth) {
   const auto s = pressure_sums_at<dim>(ctx, i);
   const Real pi = ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)];
@@ -153,7 +153,7 @@ Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx
 }
 
 template <int dim>
-void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt) {
+void correct(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt) {
   auto& store = ctx.particles;
   const Index n = store.local_count();
   const auto& kind = store.template get<field::ParticleKind>();
@@ -196,23 +196,23 @@ void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real d
   });
 }
 
-template Vec<2> corrected_pressure_gradient_at<2>(const cases::Context<2>&, Index);
-template Vec<3> corrected_pressure_gradient_at<3>(const cases::Context<3>&, Index);
-template Vec<2> symmetric_pressure_gradient_at<2>(const cases::Context<2>&, Index);
-template Vec<3> symmetric_pressure_gradient_at<3>(const cases::Context<3>&, Index);
-template Vec<2> pressure_gradient_at<2>(const cases::Context<2>&, Index);
-template Vec<3> pressure_gradient_at<3>(const cases::Context<3>&, Index);
-template MomentMatrix<2> moment_matrix_at<2>(const cases::Context<2>&, Index);
-template MomentMatrix<3> moment_matrix_at<3>(const cases::Context<3>&, Index);
-template std::vector<MomentMatrix<2>> mean_moment_matrices<2>(const cases::Context<2>&);
-template std::vector<MomentMatrix<3>> mean_moment_matrices<3>(const cases::Context<3>&);
-template Vec<2> symmetric_corrected_pressure_gradient_at<2>(const cases::Context<2>&, Index, const MomentMatrix<2>&, const Vec<2>&);
-template Vec<3> symmetric_corrected_pressure_gradient_at<3>(const cases::Context<3>&, Index, const MomentMatrix<3>&, const Vec<3>&);
-template Vec<2> zeroth_moment_at<2>(const cases::Context<2>&, Index);
-template Vec<3> zeroth_moment_at<3>(const cases::Context<3>&, Index);
-template std::vector<Vec<2>> mean_zeroth_moments<2>(const cases::Context<2>&);
-template std::vector<Vec<3>> mean_zeroth_moments<3>(const cases::Context<3>&);
-template void correct<2>(cases::Context<2>&, const MpsFluidParams<2>&, Real);
-template void correct<3>(cases::Context<3>&, const MpsFluidParams<3>&, Real);
+template Vec<2> corrected_pressure_gradient_at<2>(const scheme::Context<2>&, Index);
+template Vec<3> corrected_pressure_gradient_at<3>(const scheme::Context<3>&, Index);
+template Vec<2> symmetric_pressure_gradient_at<2>(const scheme::Context<2>&, Index);
+template Vec<3> symmetric_pressure_gradient_at<3>(const scheme::Context<3>&, Index);
+template Vec<2> pressure_gradient_at<2>(const scheme::Context<2>&, Index);
+template Vec<3> pressure_gradient_at<3>(const scheme::Context<3>&, Index);
+template MomentMatrix<2> moment_matrix_at<2>(const scheme::Context<2>&, Index);
+template MomentMatrix<3> moment_matrix_at<3>(const scheme::Context<3>&, Index);
+template std::vector<MomentMatrix<2>> mean_moment_matrices<2>(const scheme::Context<2>&);
+template std::vector<MomentMatrix<3>> mean_moment_matrices<3>(const scheme::Context<3>&);
+template Vec<2> symmetric_corrected_pressure_gradient_at<2>(const scheme::Context<2>&, Index, const MomentMatrix<2>&, const Vec<2>&);
+template Vec<3> symmetric_corrected_pressure_gradient_at<3>(const scheme::Context<3>&, Index, const MomentMatrix<3>&, const Vec<3>&);
+template Vec<2> zeroth_moment_at<2>(const scheme::Context<2>&, Index);
+template Vec<3> zeroth_moment_at<3>(const scheme::Context<3>&, Index);
+template std::vector<Vec<2>> mean_zeroth_moments<2>(const scheme::Context<2>&);
+template std::vector<Vec<3>> mean_zeroth_moments<3>(const scheme::Context<3>&);
+template void correct<2>(scheme::Context<2>&, const MpsFluidParams<2>&, Real);
+template void correct<3>(scheme::Context<3>&, const MpsFluidParams<3>&, Real);
 
 }  // namespace ryushi::fluid

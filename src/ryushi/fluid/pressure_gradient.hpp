@@ -63,52 +63,52 @@
 
 #include <Eigen/Core>
 
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {
 
 /// <grad P>_i of the "minimum" form at fluid particle i (reads field::Pressure).
 template <int dim>
-Vec<dim> pressure_gradient_at(const cases::Context<dim>& ctx, Index i);
+Vec<dim> pressure_gradient_at(const scheme::Context<dim>& ctx, Index i);
 
 /// <grad P>_i of the "symmetric" form at fluid particle i (reads field::Pressure).
 template <int dim>
-Vec<dim> symmetric_pressure_gradient_at(const cases::Context<dim>& ctx, Index i);
+Vec<dim> symmetric_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i);
 
 /// <grad P>_i of the "corrected" form at fluid particle i (reads field::Pressure).
 template <int dim>
-Vec<dim> corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i);
+Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i);
 
 template <int dim>
 using MomentMatrix = Eigen::Matrix<Real, dim, dim>;
 
 /// M_i = sum_{j fluid or wall} w(r_ij) (x_j - x_i)(x_j - x_i)^T / r_ij^2 at re_gradient.
 template <int dim>
-MomentMatrix<dim> moment_matrix_at(const cases::Context<dim>& ctx, Index i);
+MomentMatrix<dim> moment_matrix_at(const scheme::Context<dim>& ctx, Index i);
 
 /// Mbar_i of the "symmetric_corrected" form for every local particle (zero for non-fluid ones).
 template <int dim>
-std::vector<MomentMatrix<dim>> mean_moment_matrices(const cases::Context<dim>& ctx);
+std::vector<MomentMatrix<dim>> mean_moment_matrices(const scheme::Context<dim>& ctx);
 
 /// F_i = sum_{j fluid, wall, dummy} (x_j - x_i)/r_ij^2 w(r_ij) at re_gradient (the zeroth
 /// moment that the symmetric forms' 2 P_i term multiplies, without d/n0).
 template <int dim>
-Vec<dim> zeroth_moment_at(const cases::Context<dim>& ctx, Index i);
+Vec<dim> zeroth_moment_at(const scheme::Context<dim>& ctx, Index i);
 
 /// Fbar_i of the "symmetric_relative" form for every local particle (zero for non-fluid ones).
 template <int dim>
-std::vector<Vec<dim>> mean_zeroth_moments(const cases::Context<dim>& ctx);
+std::vector<Vec<dim>> mean_zeroth_moments(const scheme::Context<dim>& ctx);
 
 /// <grad P>_i of the "symmetric_corrected" form at fluid particle i, given its Mbar_i; with
 /// mean_zeroth = Fbar_i, the "symmetric_relative" form.
 template <int dim>
-Vec<dim> symmetric_corrected_pressure_gradient_at(const cases::Context<dim>& ctx, Index i,
+Vec<dim> symmetric_corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i,
                                                   const MomentMatrix<dim>& mean_moment,
                                                   const Vec<dim>& mean_zeroth = Vec<dim>::Zero());
 
 /// Applies the correction to the fluid particles, in the form params.pressure_gradient.
 template <int dim>
-void correct(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
+void correct(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt);
 
 }  // namespace ryushi::fluid

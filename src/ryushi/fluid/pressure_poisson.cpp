@@ -13,7 +13,7 @@ namespace {
 
 /// f(j, w_ij) for each neighbour j with a pressure and w_ij > 0 at the Laplacian radius.
 template <int dim, class F>
-void for_each_pressure_neighbor(const cases::Context<dim>& ctx, Index i, F&& f) {
+void for_each_pressure_neighbor(const scheme::Context<dim>& ctx, Index i, F&& f) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& x = ctx.particles.template get<field::Position>();
   const Real re = ctx.laplacian.re;
@@ -29,7 +29,7 @@ void for_each_pressure_neighbor(const cases::Context<dim>& ctx, Index i, F&& f) 
 /// f(j) for each neighbour j with a pressure within the Laplacian radius (w_ij > 0), without
 /// computing w (the connectivity of the pressure unknowns).
 template <int dim, class F>
-void for_each_pressure_link(const cases::Context<dim>& ctx, Index i, F&& f) {
+void for_each_pressure_link(const scheme::Context<dim>& ctx, Index i, F&& f) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& x = ctx.particles.template get<field::Position>();
   const Real re2 = ctx.laplacian.re * ctx.laplacian.re;
@@ -46,7 +46,7 @@ void for_each_pressure_link(const cases::Context<dim>& ctx, Index i, F&& f) {
 /// fluid particles mark_free_surface flagged), then (alpha = 0) the unknowns without a path to
 /// a surface particle become isolated. Breadth-first from the unknowns next to the surface.
 template <int dim>
-void classify(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, PressureSystem& sys) {
+void classify(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, PressureSystem& sys) {
   const Index n = ctx.particles.local_count();
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& nd = ctx.particles.template get<field::NumberDensity>();
@@ -97,7 +97,7 @@ void classify(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
 }  // namespace
 
 template <int dim>
-PressureSystem assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
+PressureSystem assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params,
                                         Real dt, std::span<const Real> b) {
   PressureSystem sys;
   assemble_pressure_system<dim>(ctx, params, dt, b, sys);
@@ -105,7 +105,7 @@ PressureSystem assemble_pressure_system(const cases::Context<dim>& ctx, const Mp
 }
 
 template <int dim>
-void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
+void assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                               std::span<const Real> b, PressureSystem& sys) {
   const Index n = ctx.particles.local_count();
   classify<dim>(ctx, params, sys);
@@ -177,7 +177,7 @@ void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidPara
 }
 
 template <int dim>
-linsolve::SolveReport solve_pressure(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
+linsolve::SolveReport solve_pressure(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params,
                                      PressureSystem& sys, linsolve::LinearSolver& solver,
                                      const std::string& when) {
   auto& p = ctx.particles.template get<field::Pressure>();
@@ -222,17 +222,17 @@ linsolve::SolveReport solve_pressure(cases::Context<dim>& ctx, const MpsFluidPar
   return report;
 }
 
-template PressureSystem assemble_pressure_system<2>(const cases::Context<2>&, const MpsFluidParams<2>&, Real,
+template PressureSystem assemble_pressure_system<2>(const scheme::Context<2>&, const MpsFluidParams<2>&, Real,
                                                     std::span<const Real>);
-template PressureSystem assemble_pressure_system<3>(const cases::Context<3>&, const MpsFluidParams<3>&, Real,
+template PressureSystem assemble_pressure_system<3>(const scheme::Context<3>&, const MpsFluidParams<3>&, Real,
                                                     std::span<const Real>);
-template void assemble_pressure_system<2>(const cases::Context<2>&, const MpsFluidParams<2>&, Real,
+template void assemble_pressure_system<2>(const scheme::Context<2>&, const MpsFluidParams<2>&, Real,
                                           std::span<const Real>, PressureSystem&);
-template void assemble_pressure_system<3>(const cases::Context<3>&, const MpsFluidParams<3>&, Real,
+template void assemble_pressure_system<3>(const scheme::Context<3>&, const MpsFluidParams<3>&, Real,
                                           std::span<const Real>, PressureSystem&);
-template linsolve::SolveReport solve_pressure<2>(cases::Context<2>&, const MpsFluidParams<2>&, PressureSystem&,
+template linsolve::SolveReport solve_pressure<2>(scheme::Context<2>&, const MpsFluidParams<2>&, PressureSystem&,
                                                  linsolve::LinearSolver&, const std::string&);
-template linsolve::SolveReport solve_pressure<3>(cases::Context<3>&, const MpsFluidParams<3>&, PressureSystem&,
+template linsolve::SolveReport solve_pressure<3>(scheme::Context<3>&, const MpsFluidParams<3>&, PressureSystem&,
                                                  linsolve::LinearSolver&, const std::string&);
 
 }  // namespace ryushi::fluid

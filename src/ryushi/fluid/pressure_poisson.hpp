@@ -27,7 +27,7 @@
 // LinearSolver::update_operator while the rows are the same particles (by field::Id).
 #include <vector>
 
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
 
@@ -64,12 +64,12 @@ inline bool keeps_every_pressure_row(const linsolve::SolverParams& solver) { ret
 /// Assembles the system from field::NumberDensity (at the predicted positions) and the
 /// source b (one value per local particle). Uses ctx.neighbors at the current positions.
 template <int dim>
-PressureSystem assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
+PressureSystem assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params,
                                         Real dt, std::span<const Real> b);
 
 /// The same into `sys`, reusing its storage (the time step keeps one system between steps).
 template <int dim>
-void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
+void assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                               std::span<const Real> b, PressureSystem& sys);
 
 /// Solves the system with `solver` (set_operator on sys.matrix, which must stay alive until the
@@ -77,7 +77,7 @@ void assemble_pressure_system(const cases::Context<dim>& ctx, const MpsFluidPara
 /// (0 off the system; negative values set to 0 if params.clamp_negative_pressure) and returns
 /// the report. SolverError naming `when` ("step 12, t = 0.0123 s") if it does not converge.
 template <int dim>
-linsolve::SolveReport solve_pressure(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params,
+linsolve::SolveReport solve_pressure(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params,
                                      PressureSystem& system, linsolve::LinearSolver& solver,
                                      const std::string& when);
 

@@ -14,7 +14,7 @@ namespace ryushi::fluid {
 namespace {
 
 template <int dim>
-Real density_deviation(const cases::Context<dim>& ctx, Index i) {
+Real density_deviation(const scheme::Context<dim>& ctx, Index i) {
   const Real n0 = ctx.number_density.lattice.n0;
   return (ctx.particles.template get<field::NumberDensity>()[static_cast<std::size_t>(i)] - n0) / n0;
 }
@@ -23,7 +23,7 @@ template <int dim>
 class NumberDensitySource final : public PressureSource<dim> {
  public:
   std::string name() const override { return "number_density"; }
-  void compute(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
+  void compute(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                std::span<Real> b) const override {
     const auto& kind = ctx.particles.template get<field::ParticleKind>();
     const Real scale = params.source_relaxation * params.density / (dt * dt);
@@ -38,7 +38,7 @@ template <int dim>
 class MixedSource final : public PressureSource<dim> {
  public:
   std::string name() const override { return "mixed"; }
-  void compute(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
+  void compute(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                std::span<Real> b) const override {
     const auto& store = ctx.particles;
     const auto& kind = store.template get<field::ParticleKind>();

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {
@@ -31,7 +31,7 @@ class PressureSource {
   virtual std::string name() const = 0;
   /// b[i] for the local particles with a pressure (others: 0). Needs field::NumberDensity
   /// (and, for "mixed", field::Velocity) at the predicted state.
-  virtual void compute(const cases::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
+  virtual void compute(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                        std::span<Real> b) const = 0;
 };
 

@@ -6,7 +6,7 @@
 namespace ryushi::fluid {
 
 template <int dim>
-Vec<dim> concentration_gradient_at(const cases::Context<dim>& ctx, Index i) {
+Vec<dim> concentration_gradient_at(const scheme::Context<dim>& ctx, Index i) {
   Vec<dim> g = Vec<dim>::Zero();
   operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
                                              [&](Index, const Vec<dim>& dx, Real r2, Real w) { g += (w / r2) * dx; });
@@ -14,7 +14,7 @@ Vec<dim> concentration_gradient_at(const cases::Context<dim>& ctx, Index i) {
 }
 
 template <int dim>
-Real shift_particles(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params) {
+Real shift_particles(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params) {
   if (!(params.shifting > 0)) return 0;
   auto& store = ctx.particles;
   const Index n = store.local_count();
@@ -37,9 +37,9 @@ Real shift_particles(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params
   return largest;
 }
 
-template Vec<2> concentration_gradient_at<2>(const cases::Context<2>&, Index);
-template Vec<3> concentration_gradient_at<3>(const cases::Context<3>&, Index);
-template Real shift_particles<2>(cases::Context<2>&, const MpsFluidParams<2>&);
-template Real shift_particles<3>(cases::Context<3>&, const MpsFluidParams<3>&);
+template Vec<2> concentration_gradient_at<2>(const scheme::Context<2>&, Index);
+template Vec<3> concentration_gradient_at<3>(const scheme::Context<3>&, Index);
+template Real shift_particles<2>(scheme::Context<2>&, const MpsFluidParams<2>&);
+template Real shift_particles<3>(scheme::Context<3>&, const MpsFluidParams<3>&);
 
 }  // namespace ryushi::fluid

@@ -10,18 +10,18 @@
 // complete). At a free-surface particle (field::FreeSurface) the component along the surface
 // normal n = -<grad C>/|<grad C>| is removed, so the surface does not spread; velocities are
 // not changed. Each particle writes only its own position.
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {
 
 /// <grad C>_i of the formula above (any kind of neighbour).
 template <int dim>
-Vec<dim> concentration_gradient_at(const cases::Context<dim>& ctx, Index i);
+Vec<dim> concentration_gradient_at(const scheme::Context<dim>& ctx, Index i);
 
 /// Shifts the fluid particles by delta x_i; returns the largest |delta x_i|. Needs
 /// field::FreeSurface; uses ctx.neighbors at nearby positions.
 template <int dim>
-Real shift_particles(cases::Context<dim>& ctx, const MpsFluidParams<dim>& params);
+Real shift_particles(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params);
 
 }  // namespace ryushi::fluid

@@ -10,7 +10,7 @@
 // The floor sqrt(|g| l0) on the speed bounds the first steps from rest (a particle falling
 // from rest for C sqrt(l0/|g|) covers C^2 l0 / 2). Either way the step is shortened
 // to land on end_time.
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid {

@@ -68,7 +68,7 @@ const std::vector<TypeSchema>& probe_types() {
         {"statistic", V::string, dims::none, false, {"mean", "min", "max", "sum", "count"},
          "mean"},
         {"component", V::string, dims::none, false, {"magnitude", "x", "y", "z"}, "magnitude"}}},
-      // Fluid probes (case/fluid_probes.hpp, case/wall_force_probe.hpp): mean pressure near a
+      // Fluid probes (fluid/fluid_probes.hpp, fluid/wall_force_probe.hpp): mean pressure near a
       // point, free-surface elevation on a vertical line, surge-front position, wall force.
       {"pressure", {{"point", V::vector, dims::length, true, {}, ""}, {"radius", V::number, dims::length, true, {}, ""}}},
       {"surface_elevation",

@@ -53,6 +53,7 @@ class NeighborSearch {
   const DomainBox<dim>& box() const { return grid_.box(); }
   const CellGrid<dim>& grid() const { return grid_; }
   OutsidePolicy policy() const { return policy_; }
+  void set_policy(OutsidePolicy policy) { policy_ = policy; }
 
  private:
   void bin(std::span<const Vec<dim>> x);

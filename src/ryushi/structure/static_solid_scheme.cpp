@@ -62,7 +62,7 @@ std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vec
 }  // namespace
 
 template <int dim>
-void StaticSolidScheme<dim>::initialize(cases::Context<dim>& ctx) {
+void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   using B = SolidBlock<dim>;
   const auto t0 = std::chrono::steady_clock::now();
   auto& store = ctx.particles;

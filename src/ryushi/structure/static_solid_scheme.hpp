@@ -12,17 +12,18 @@
 //   4. recovery of strain, stress, von Mises stress and deformed positions (solid_recovery.hpp).
 // statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual,
 // preconditioner_seconds and preconditioner_non_zeros (the springs system; 0 without it).
-#include "ryushi/case/time_scheme.hpp"
+#include "ryushi/io/case_spec.hpp"
+#include "ryushi/scheme/time_scheme.hpp"
 
 namespace ryushi::structure {
 
 template <int dim>
-class StaticSolidScheme final : public cases::TimeScheme<dim> {
+class StaticSolidScheme final : public scheme::TimeScheme<dim> {
  public:
   explicit StaticSolidScheme(const io::CaseSpec& spec) : spec_(spec) {}
-  void initialize(cases::Context<dim>& ctx) override;
+  void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
-  Real step(cases::Context<dim>&) override { return 0; }
+  Real step(scheme::Context<dim>&) override { return 0; }
   std::map<std::string, double> statistics() const override { return stats_; }
 
  private:

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ryushi/case/particle_run.hpp"
+#include "ryushi/case/scheme_registry.hpp"
 #include "ryushi/case/progress.hpp"
 #include "ryushi/core/check_finite.hpp"
 #include "ryushi/io/case_reader.hpp"

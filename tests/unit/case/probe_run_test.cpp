@@ -4,6 +4,7 @@
 
 #include "probe_run_util.hpp"
 #include "probe_test_util.hpp"
+#include "ryushi/case/probe_registry.hpp"
 #include "ryushi/io/case_registry.hpp"
 
 namespace ryushi::cases {

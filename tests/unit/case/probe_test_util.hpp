@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ryushi/case/probe.hpp"
+#include "ryushi/scheme/probe.hpp"
 #include "ryushi/kernels/lattice_constants.hpp"
 
 namespace ryushi::cases::test {
@@ -22,10 +22,10 @@ inline io::ProbeSpec probe_spec(const std::string& type, std::vector<Kind> kinds
 }
 
 template <int dim>
-Context<dim> context(ParticleStore<dim> s, Real l0, Real re_over_l0 = 2.1) {
+scheme::Context<dim> context(ParticleStore<dim> s, Real l0, Real re_over_l0 = 2.1) {
   neighbors::DomainBox<dim> box{Vec<dim>::Constant(-1), Vec<dim>::Constant(2)};
-  const Radius r{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
-  return Context<dim>{std::move(s), neighbors::NeighborSearch<dim>(box, r.re), {}, l0, r, r, r, 0, 0};
+  const scheme::Radius r{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0)};
+  return scheme::Context<dim>(std::move(s), neighbors::NeighborSearch<dim>(box, r.re), l0, r, r, r);
 }
 
 inline std::string message_of(const std::function<void()>& f) {
@@ -37,6 +37,6 @@ inline std::string message_of(const std::function<void()>& f) {
   return "";
 }
 
-inline const ProbeSetup setup2{{}, 0.1, {0.0, -9.81}};
+inline const scheme::ProbeSetup setup2{{}, 0.1, {0.0, -9.81}};
 
 }  // namespace ryushi::cases::test

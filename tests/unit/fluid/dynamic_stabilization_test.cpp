@@ -8,18 +8,18 @@ namespace ryushi::fluid {
 namespace {
 
 /// Particles at `at` (l0 = 0.01 m) with the given kinds and velocities.
-cases::Context<2> few(const std::vector<Vec<2>>& at, const std::vector<Kind>& kinds, const std::vector<Vec<2>>& u) {
+scheme::Context<2> few(const std::vector<Vec<2>>& at, const std::vector<Kind>& kinds, const std::vector<Vec<2>>& u) {
   const Real l0 = 0.01;
   ParticleStore<2> store;
   for (std::size_t k = 0; k < at.size(); ++k) store.add_particle(at[k], kinds[k], 0);
   auto& v = store.add<field::Velocity>();
   for (std::size_t k = 0; k < at.size(); ++k) v[k] = u[k];
-  auto radius = [&](Real r) { return cases::Radius{r * l0, kernels::lattice_constants<2>(r, l0)}; };
+  auto radius = [&](Real r) { return scheme::Radius{r * l0, kernels::lattice_constants<2>(r, l0)}; };
   neighbors::DomainBox<2> box;
   box.min = Vec<2>(-0.1, -0.1);
   box.max = Vec<2>(0.1, 0.1);
-  cases::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0,
-                        radius(2.1), radius(2.1), radius(4.0), 0, 0};
+  scheme::Context<2> ctx(std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), l0, radius(2.1), radius(2.1),
+                         radius(4.0));
   ctx.update_neighbors();
   return ctx;
 }

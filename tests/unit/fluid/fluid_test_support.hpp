@@ -1,14 +1,14 @@
 #pragma once
 // Test helpers: a Context on a square lattice of fluid particles (optionally with wall rows
 // below), with its radii and the fluid settings of water.
-#include "ryushi/case/context.hpp"
+#include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 
 namespace ryushi::fluid::test {
 
 /// nx x ny fluid particles at (i + 0.5, j + 0.5) l0 above `wall_rows` wall rows and
 /// `dummy_rows` dummy rows (y < 0), all with velocity and pressure fields.
-inline cases::Context<2> lattice_context(int nx, int ny, Real l0, int wall_rows = 0, int dummy_rows = 0) {
+inline scheme::Context<2> lattice_context(int nx, int ny, Real l0, int wall_rows = 0, int dummy_rows = 0) {
   ParticleStore<2> store;
   for (int j = -(wall_rows + dummy_rows); j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -18,12 +18,12 @@ inline cases::Context<2> lattice_context(int nx, int ny, Real l0, int wall_rows 
   store.add<field::Velocity>();
   store.add<field::Pressure>();
   store.add<field::NumberDensity>();
-  auto radius = [&](Real r) { return cases::Radius{r * l0, kernels::lattice_constants<2>(r, l0)}; };
+  auto radius = [&](Real r) { return scheme::Radius{r * l0, kernels::lattice_constants<2>(r, l0)}; };
   neighbors::DomainBox<2> box;
   box.min = Vec<2>(-10 * l0, -10 * l0 - (wall_rows + dummy_rows) * l0);
   box.max = Vec<2>((nx + 10) * l0, (ny + 10) * l0);
-  cases::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0,
-                        radius(2.1), radius(2.1), radius(4.0), 0, 0};
+  scheme::Context<2> ctx(std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), l0, radius(2.1), radius(2.1),
+                         radius(4.0));
   ctx.update_neighbors();
   return ctx;
 }

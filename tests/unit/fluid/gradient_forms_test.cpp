@@ -16,7 +16,7 @@
 namespace ryushi::fluid {
 namespace {
 
-void linear_pressure(cases::Context<2>& ctx) {
+void linear_pressure(scheme::Context<2>& ctx) {
   const auto& x = ctx.particles.get<field::Position>();
   auto& p = ctx.particles.get<field::Pressure>();
   for (Index i = 0; i < ctx.particles.local_count(); ++i) p[i] = 1000 + 2000 * x[i].x() - 5000 * x[i].y();
@@ -114,7 +114,7 @@ TEST(PressureGradient, SymmetricCorrectedFormEqualsTheSymmetricOneOnTheLattice) 
   }
 }
 
-void uniform_pressure(cases::Context<2>& ctx, Real value) {
+void uniform_pressure(scheme::Context<2>& ctx, Real value) {
   auto& p = ctx.particles.get<field::Pressure>();
   for (Index k = 0; k < ctx.particles.local_count(); ++k) p[k] = value;
 }
@@ -123,7 +123,7 @@ TEST(PressureGradient, SymmetricRelativeFormDropsTheSmoothPushAndKeepsTheLocalOn
   // Under a uniform pressure only the 2 P_i term acts: symmetric_corrected pushes by
   // d/n0 2 P F_i, symmetric_relative by d/n0 2 P (F_i - Fbar_i).
   const Index centre = 10 * 20 + 10;
-  auto push = [&](cases::Context<2>& ctx, bool relative) {
+  auto push = [&](scheme::Context<2>& ctx, bool relative) {
     const auto mean_moment = mean_moment_matrices<2>(ctx)[centre];
     const Vec<2> mean_zeroth = relative ? mean_zeroth_moments<2>(ctx)[centre] : Vec<2>::Zero();
     return symmetric_corrected_pressure_gradient_at<2>(ctx, centre, mean_moment, mean_zeroth);

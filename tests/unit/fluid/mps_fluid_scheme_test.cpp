@@ -11,6 +11,7 @@
 #include "ryushi/case/particle_run.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/fluid/mps_fluid_scheme.hpp"
+#include "ryushi/fluid/outside_domain.hpp"
 #include "ryushi/io/case_reader.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
 #include "unit/fluid/water_tank_case.hpp"
@@ -189,7 +190,7 @@ TEST(MpsFluidScheme, OnlyFluidWithFinitePositionIsRemovedOutsideTheDomain) {
   // one at NaN, is a DomainError naming it, as without the option.
   auto excluding = [] {
     auto ctx = test::lattice_context(4, 4, 0.01, 1, 1);
-    ctx.search = neighbors::NeighborSearch<2>(ctx.search.box(), ctx.search.radius(), neighbors::OutsidePolicy::exclude);
+    let_fluid_leave_domain<2>(ctx);
     return ctx;
   };
   auto ctx = excluding();
@@ -202,9 +203,9 @@ TEST(MpsFluidScheme, OnlyFluidWithFinitePositionIsRemovedOutsideTheDomain) {
   x[fluid] = Vec<2>(5.0, 0.02);
   ctx.update_neighbors();
   EXPECT_TRUE(ctx.neighbors.of(fluid).empty());
-  EXPECT_EQ(ctx.remove_fluid_outside_domain(), 1);
+  EXPECT_EQ(remove_fluid_outside_domain<2>(ctx), 1);
   EXPECT_EQ(ctx.particles.local_count(), n - 1);
-  EXPECT_EQ(ctx.remove_fluid_outside_domain(), 0);
+  EXPECT_EQ(remove_fluid_outside_domain<2>(ctx), 0);
 
   auto wall_ctx = excluding();
   const auto& wkind = wall_ctx.particles.get<field::ParticleKind>();
@@ -223,7 +224,7 @@ TEST(MpsFluidScheme, OnlyFluidWithFinitePositionIsRemovedOutsideTheDomain) {
   auto nan_ctx = excluding();
   nan_ctx.particles.get<field::Position>()[fluid] = Vec<2>(std::nan(""), 0.02);
   EXPECT_THROW(nan_ctx.update_neighbors(), DomainError);
-  EXPECT_EQ(nan_ctx.remove_fluid_outside_domain(), 0);  // never removed: a NaN is an error
+  EXPECT_EQ(remove_fluid_outside_domain<2>(nan_ctx), 0);  // never removed: a NaN is an error
 }
 
 TEST(MpsFluidScheme, ErrorsNameTheProblem) {

@@ -19,7 +19,7 @@
 namespace ryushi::fluid {
 namespace {
 
-void number_density(cases::Context<2>& ctx) {
+void number_density(scheme::Context<2>& ctx) {
   auto& n = ctx.particles.get<field::NumberDensity>();
   operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
 }
@@ -246,7 +246,7 @@ TEST(PressurePoisson, ReassemblyIntoAUsedSystemEqualsAFreshOne) {
 }
 
 /// The pressure of solve_pressure with `params` (fresh system and solver).
-std::vector<Real> solved_pressure(cases::Context<2>& ctx, const MpsFluidParams<2>& params, const std::vector<Real>& b,
+std::vector<Real> solved_pressure(scheme::Context<2>& ctx, const MpsFluidParams<2>& params, const std::vector<Real>& b,
                                   PressureSystem* out = nullptr) {
   auto sys = assemble_pressure_system<2>(ctx, params, 1e-3, b);
   auto solver = linsolve::make_linear_solver(params.solver);

@@ -46,7 +46,7 @@ inline std::string water_tank_case(const WaterTank& t) {
 struct FinishedRun {
   std::unique_ptr<cases::Simulation> sim;
   io::RunSummary summary;
-  const cases::Context<2>& ctx() const { return dynamic_cast<const cases::ParticleRun<2>&>(*sim).context(); }
+  const scheme::Context<2>& ctx() const { return dynamic_cast<const cases::ParticleRun<2>&>(*sim).context(); }
 };
 
 /// Runs a case text as NAME.toml, quietly, into the temporary directory ryushi_fluid_NAME.

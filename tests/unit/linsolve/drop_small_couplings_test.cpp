@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ryushi/linsolve/model_problems.hpp"
+#include "support/model_problems.hpp"
 #include "ryushi/linsolve/sparse_matrix.hpp"
 
 namespace ryushi::linsolve {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "ryushi/core/error.hpp"
-#include "ryushi/linsolve/model_problems.hpp"
+#include "support/model_problems.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
 #include "ryushi/linsolve/umfpack.hpp"
 

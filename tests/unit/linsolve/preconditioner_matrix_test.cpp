@@ -9,7 +9,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/linsolve/hypre_amg.hpp"
-#include "ryushi/linsolve/model_problems.hpp"
+#include "support/model_problems.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
 #include "unit/linsolve/solver_test_params.hpp"
 

@@ -1,19 +1,19 @@
 // The free-surface probes (pressure, surface_elevation, surge_front) against hand-built
 // particle stores with known answers.
-#include "ryushi/case/fluid_probes.hpp"
+#include "ryushi/fluid/fluid_probes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "probe_test_util.hpp"
+#include "unit/case/probe_test_util.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 namespace {
 
-using test::message_of;
-using test::probe_spec;
-using test::setup2;
+using cases::test::message_of;
+using cases::test::probe_spec;
+using cases::test::setup2;
 
 // --- pressure ------------------------------------------------------------------------------
 TEST(PressureProbe, MeanOverTheRegionsParticlesWithinTheRadius) {
@@ -99,7 +99,7 @@ TEST(SurfaceElevationProbe, FollowsAMotionBoundary) {
   shake.values["amplitude"] = {0.2};
   shake.values["angular_frequency"] = {std::acos(-1.0) / 2};
   spec.boundaries.push_back(shake);
-  ProbeSetup setup = setup2;
+  scheme::ProbeSetup setup = setup2;
   setup.spec = &spec;
   auto probe = probe_spec("surface_elevation", {Kind::fluid}, {{"point", {0.35, 0.0}}, {"width", {0.04}}});
   probe.options["follow"] = "shake";
@@ -117,11 +117,11 @@ TEST(SurfaceElevationProbe, VerticalIsOppositeGravity) {
   // 0.75) are in columns 3..9; the farthest fluid centre along +x is 0.95 -> 1.0.
   const auto s = staircase();
   const auto spec = probe_spec("surface_elevation", {Kind::fluid}, {{"point", {0, 0.75}}, {"width", {0.04}}});
-  SurfaceElevationProbe<2> sideways(spec, ProbeSetup{{}, 0.1, {-9.81, 0}});
+  SurfaceElevationProbe<2> sideways(spec, scheme::ProbeSetup{{}, 0.1, {-9.81, 0}});
   EXPECT_EQ(sideways.up(), Vec<2>(1, 0));
   EXPECT_NEAR(sideways.elevation(s), 1.0, 1e-12);
   // No gravity: the last axis.
-  EXPECT_EQ(SurfaceElevationProbe<2>(spec, ProbeSetup{{}, 0.1, {0, 0}}).up(), Vec<2>(0, 1));
+  EXPECT_EQ(SurfaceElevationProbe<2>(spec, scheme::ProbeSetup{{}, 0.1, {0, 0}}).up(), Vec<2>(0, 1));
 }
 
 TEST(SurfaceElevationProbe, ThreeDimensionalSlopedSurface) {
@@ -135,7 +135,7 @@ TEST(SurfaceElevationProbe, ThreeDimensionalSlopedSurface) {
         s.add_particle(Vec<3>((i + 0.5) * l0, (j + 0.5) * l0, (k + 0.5) * l0), Kind::fluid, 0);
   const auto spec = probe_spec("surface_elevation", {Kind::fluid},
                                {{"point", {4.5 * l0, 1.5 * l0, 0}}, {"width", {0.4 * l0}}});
-  SurfaceElevationProbe<3> probe(spec, ProbeSetup{{}, l0, {0, 0, -9.81}});
+  SurfaceElevationProbe<3> probe(spec, scheme::ProbeSetup{{}, l0, {0, 0, -9.81}});
   EXPECT_NEAR(probe.elevation(s), 7 * l0, 1e-12);
 }
 
@@ -161,4 +161,4 @@ TEST(SurgeFrontProbe, LeadingEdgeAlongTheDirection) {
 }
 
 }  // namespace
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

@@ -1,14 +1,14 @@
-#include "ryushi/case/fluid_probes.hpp"
+#include "ryushi/fluid/fluid_probes.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <limits>
 
-#include "ryushi/case/kernel_gauge.hpp"
+#include "ryushi/fluid/kernel_gauge.hpp"
 #include "ryushi/fluid/wall_motion.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -32,11 +32,11 @@ Vec<dim> vertical(const io::Point& gravity) {
 }  // namespace
 
 template <int dim>
-PressureProbe<dim>::PressureProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+PressureProbe<dim>::PressureProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup)
     : name_(spec.name),
       region_(spec.region, setup.body_ids, 1e-9 * setup.l0),
-      point_(probe_vector<dim>(spec, "point")),
-      radius_(probe_number(spec, "radius", 0)),
+      point_(scheme::probe_vector<dim>(spec, "point")),
+      radius_(scheme::probe_number(spec, "radius", 0)),
       source_(spec.source) {
   if (!(radius_ > 0))
     throw InputError(fmt::format("{}: key 'radius' must be > 0 (got {})", probe_where(spec), radius_));
@@ -44,7 +44,7 @@ PressureProbe<dim>::PressureProbe(const io::ProbeSpec& spec, const ProbeSetup& s
 
 template <int dim>
 double PressureProbe<dim>::pressure(const ParticleStore<dim>& particles) const {
-  require_pressure<dim>(particles, source_, name_);
+  scheme::require_pressure<dim>(particles, source_, name_);
   const auto& x = particles.template get<field::Position>();
   const auto& kind = particles.template get<field::ParticleKind>();
   const auto& p = particles.template get<field::Pressure>();
@@ -61,14 +61,14 @@ double PressureProbe<dim>::pressure(const ParticleStore<dim>& particles) const {
 }
 
 template <int dim>
-SurfaceElevationProbe<dim>::SurfaceElevationProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+SurfaceElevationProbe<dim>::SurfaceElevationProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup)
     : name_(spec.name),
       region_(spec.region, setup.body_ids, 1e-9 * setup.l0),
-      point_(probe_vector<dim>(spec, "point")),
+      point_(scheme::probe_vector<dim>(spec, "point")),
       up_(vertical<dim>(setup.gravity)),
-      width_(probe_number(spec, "width", setup.l0)),
+      width_(scheme::probe_number(spec, "width", setup.l0)),
       l0_(setup.l0),
-      radius_(probe_number(spec, "radius", 3 * setup.l0)) {
+      radius_(scheme::probe_number(spec, "radius", 3 * setup.l0)) {
   if (!(width_ > 0))
     throw InputError(fmt::format("{}: key 'width' must be > 0 (got {})", probe_where(spec), width_));
   const auto method = spec.options.find("method");
@@ -116,10 +116,10 @@ double SurfaceElevationProbe<dim>::elevation(const ParticleStore<dim>& particles
 }
 
 template <int dim>
-SurgeFrontProbe<dim>::SurgeFrontProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+SurgeFrontProbe<dim>::SurgeFrontProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup)
     : name_(spec.name),
       region_(spec.region, setup.body_ids, 1e-9 * setup.l0),
-      direction_(probe_vector<dim>(spec, "direction")),
+      direction_(scheme::probe_vector<dim>(spec, "direction")),
       l0_(setup.l0) {
   if (!(direction_.norm() > 0))
     throw InputError(fmt::format("{}: key 'direction' must not be zero", probe_where(spec)));
@@ -144,4 +144,4 @@ template class SurfaceElevationProbe<3>;
 template class SurgeFrontProbe<2>;
 template class SurgeFrontProbe<3>;
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

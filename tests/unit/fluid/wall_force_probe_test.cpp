@@ -1,6 +1,6 @@
 // Probe "wall_force": exact answers for hand-built pressure fields, and the solver's water at
 // rest against its weight.
-#include "ryushi/case/wall_force_probe.hpp"
+#include "ryushi/fluid/wall_force_probe.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "probe_run_util.hpp"
-#include "probe_test_util.hpp"
+#include "unit/case/probe_run_util.hpp"
+#include "unit/case/probe_test_util.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 namespace {
 
-using namespace test;
+using namespace cases::test;
 
 /// A 2D tank: fluid W x H cells at l0 on a floor at y = 0 between side walls at x = 0 and
 /// x = W l0; `wall_layers` wall layers then dummies to 5 layers deep below and beside it (the
@@ -89,7 +89,7 @@ TEST(WallForceProbe, UniformPressureOnAFloorIn3DIsPTimesArea) {
       }
   auto ctx = context<3>(std::move(s), l0);
   auto spec = probe_spec("wall_force", {Kind::wall});
-  WallForceProbe<3> probe(spec, ProbeSetup{{}, l0, {0, 0, -9.81}});
+  WallForceProbe<3> probe(spec, scheme::ProbeSetup{{}, l0, {0, 0, -9.81}});
   const auto f = probe.sample(ctx);
   ASSERT_EQ(f.size(), 3u);
   const Real force = P * 20 * l0 * l0;
@@ -156,4 +156,4 @@ TEST(WallForceProbe, WaterAtRestPressesOnTheFloorWithItsWeight) {
 }
 
 }  // namespace
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

@@ -1,21 +1,21 @@
-// The kernel wave gauge (case/kernel_gauge.hpp), the surface_elevation probe's
+// The kernel wave gauge (fluid/kernel_gauge.hpp), the surface_elevation probe's
 // method = "kernel", against lattices of known surface: flat layers (2D, 3D, at a wall), a
 // long wave smaller than a spacing, continuity along a tilted surface, a drop.
-#include "ryushi/case/kernel_gauge.hpp"
+#include "ryushi/fluid/kernel_gauge.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "probe_run_util.hpp"
-#include "probe_test_util.hpp"
-#include "ryushi/case/fluid_probes.hpp"
+#include "unit/case/probe_run_util.hpp"
+#include "unit/case/probe_test_util.hpp"
+#include "ryushi/fluid/fluid_probes.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 namespace {
 
-using test::message_of;
-using test::probe_spec;
+using cases::test::message_of;
+using cases::test::probe_spec;
 
 constexpr Real l0 = 0.1;
 const Real hex_spacing = l0 * std::sqrt(2 / std::sqrt(3.0));  // area l0^2 per particle
@@ -40,7 +40,7 @@ ParticleStore<2> flat_water() {
 Real elevation(const ParticleStore<2>& s, Real x, const std::string& method) {
   auto spec = probe_spec("surface_elevation", {Kind::fluid}, {{"point", {x, 0}}, {"width", {0.6 * l0}}});
   spec.options["method"] = method;
-  return SurfaceElevationProbe<2>(spec, test::setup2).elevation(s);
+  return SurfaceElevationProbe<2>(spec, cases::test::setup2).elevation(s);
 }
 
 TEST(KernelGauge, FlatLayerReadsTheTopOfItsCells) {
@@ -59,7 +59,7 @@ TEST(KernelGauge, FlatLayerReadsTheTopOfItsCells) {
       for (int r = 0; r < 12; ++r) cube.add_particle(Vec<3>((i + 0.5) * l0, (j + 0.5) * l0, (r + 0.5) * l0), Kind::fluid, 0);
   auto spec = probe_spec("surface_elevation", {Kind::fluid}, {{"point", {1.0, 1.0, 0}}});
   spec.options["method"] = "kernel";
-  const ProbeSetup setup3{{}, l0, {0, 0, -9.81}};
+  const scheme::ProbeSetup setup3{{}, l0, {0, 0, -9.81}};
   for (const io::Point& p : {io::Point{1.0, 1.0, 0}, io::Point{0.0, 1.0, 0}, io::Point{0.0, 0.0, 0}}) {
     spec.values["point"] = p;
     EXPECT_NEAR(SurfaceElevationProbe<3>(spec, setup3).elevation(cube), 1.2, l0 / 20) << p[0] << " " << p[1];
@@ -114,14 +114,14 @@ TEST(KernelGauge, EmptyLineAndErrors) {
   EXPECT_TRUE(std::isnan(elevation(flat_water(), 5.0, "kernel")));  // 1 m beyond the water
   auto spec = probe_spec("surface_elevation", {Kind::fluid}, {{"point", {1.0, 0}}, {"radius", {0.0}}});
   spec.options["method"] = "kernel";
-  std::string m = message_of([&] { SurfaceElevationProbe<2>(spec, test::setup2); });
+  std::string m = message_of([&] { SurfaceElevationProbe<2>(spec, cases::test::setup2); });
   EXPECT_NE(m.find("probe 'p': key 'radius' must be > 0"), std::string::npos) << m;
   spec.options["method"] = "sonar";
   spec.values.erase("radius");
-  m = message_of([&] { SurfaceElevationProbe<2>(spec, test::setup2); });
+  m = message_of([&] { SurfaceElevationProbe<2>(spec, cases::test::setup2); });
   EXPECT_NE(m.find("probe 'p': key 'method' must be \"top\" or \"kernel\""), std::string::npos) << m;
   // The case reader: the keys, their units and the method's names.
-  const auto c = io::parse_case(test::tank_case(), "case.toml",
+  const auto c = io::parse_case(cases::test::tank_case(), "case.toml",
                                 {"probes.eta.type=\"surface_elevation\"", "probes.eta.point=[0.05, 0]",
                                  "probes.eta.method=\"kernel\"", "probes.eta.radius=\"30 mm\"",
                                  "probes.eta.region.kinds=[\"fluid\"]"});
@@ -129,7 +129,7 @@ TEST(KernelGauge, EmptyLineAndErrors) {
   EXPECT_EQ(eta.options.at("method"), "kernel");
   EXPECT_DOUBLE_EQ(eta.values.at("radius").at(0), 0.03);
   m = message_of([&] {
-    io::parse_case(test::tank_case(), "case.toml",
+    io::parse_case(cases::test::tank_case(), "case.toml",
                    {"probes.eta.type=\"surface_elevation\"", "probes.eta.point=[0.05, 0]",
                     "probes.eta.method=\"sonar\"", "probes.eta.region.kinds=[\"fluid\"]"});
   });
@@ -137,4 +137,4 @@ TEST(KernelGauge, EmptyLineAndErrors) {
 }
 
 }  // namespace
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

@@ -15,7 +15,7 @@
 //       type "motion", p moves with that boundary, p(t) = p + d(t) e (a probe at the wall of a
 //       shaken tank).
 //       `method = "kernel"` (radius R = 3 l0 by default) reads instead the kernel wave gauge of
-//       case/kernel_gauge.hpp on that line (the fluid particles within R of it): continuous
+//       fluid/kernel_gauge.hpp on that line (the fluid particles within R of it): continuous
 //       in the particles' positions, so it resolves waves smaller than a spacing; `width`
 //       then does not apply.
 //   "surge_front"  (direction d):
@@ -26,19 +26,19 @@
 #include <string>
 #include <vector>
 
-#include "ryushi/case/probe.hpp"
+#include "ryushi/scheme/probe.hpp"
 #include "ryushi/fluid/motion_law.hpp"
 #include "ryushi/geometry/region.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 
 template <int dim>
-class PressureProbe final : public Probe<dim> {
+class PressureProbe final : public scheme::Probe<dim> {
  public:
-  PressureProbe(const io::ProbeSpec& spec, const ProbeSetup& setup);
+  PressureProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"pressure"}; }
-  std::vector<double> sample(const Context<dim>& ctx) override { return {pressure(ctx.particles)}; }
+  std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {pressure(ctx.particles)}; }
   /// Mean pressure (Pa) around the point; NaN when no particle is within the radius. Throws
   /// InputError naming the probe when the store has no pressure field.
   double pressure(const ParticleStore<dim>& particles) const;
@@ -52,12 +52,12 @@ class PressureProbe final : public Probe<dim> {
 };
 
 template <int dim>
-class SurfaceElevationProbe final : public Probe<dim> {
+class SurfaceElevationProbe final : public scheme::Probe<dim> {
  public:
-  SurfaceElevationProbe(const io::ProbeSpec& spec, const ProbeSetup& setup);
+  SurfaceElevationProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"elevation"}; }
-  std::vector<double> sample(const Context<dim>& ctx) override { return {elevation(ctx.particles, ctx.time)}; }
+  std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {elevation(ctx.particles, ctx.time)}; }
   /// Free-surface elevation (m, along up()) at time t; NaN when no fluid particle is in the band.
   double elevation(const ParticleStore<dim>& particles, Real time = 0) const;
   const Vec<dim>& up() const { return up_; }
@@ -76,12 +76,12 @@ class SurfaceElevationProbe final : public Probe<dim> {
 };
 
 template <int dim>
-class SurgeFrontProbe final : public Probe<dim> {
+class SurgeFrontProbe final : public scheme::Probe<dim> {
  public:
-  SurgeFrontProbe(const io::ProbeSpec& spec, const ProbeSetup& setup);
+  SurgeFrontProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"front"}; }
-  std::vector<double> sample(const Context<dim>& ctx) override { return {front(ctx.particles)}; }
+  std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {front(ctx.particles)}; }
   /// Front position (m, along the direction); NaN when the region holds no fluid particle.
   double front(const ParticleStore<dim>& particles) const;
 
@@ -99,4 +99,4 @@ extern template class SurfaceElevationProbe<3>;
 extern template class SurgeFrontProbe<2>;
 extern template class SurgeFrontProbe<3>;
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

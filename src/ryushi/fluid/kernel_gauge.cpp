@@ -1,18 +1,13 @@
-#include "ryushi/case/kernel_gauge.hpp"
+#include "ryushi/fluid/kernel_gauge.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace ryushi::cases {
-namespace {
+#include "ryushi/kernels/wendland.hpp"
 
-/// Wendland C2, unnormalised (only ratios of S are used).
-Real wendland(Real s) {
-  if (s >= 1) return 0;
-  const Real a = 1 - s;
-  return a * a * a * a * (1 + 4 * s);
-}
+namespace ryushi::fluid {
+namespace {
 
 Real kernel_sum(const std::vector<GaugeParticle>& near, Real radius, Real z) {
   Real sum = 0;
@@ -20,7 +15,7 @@ Real kernel_sum(const std::vector<GaugeParticle>& near, Real radius, Real z) {
   for (const auto& p : near) {
     const Real dz = p.height - z;
     const Real d2 = p.horizontal2 + dz * dz;
-    if (d2 < r2) sum += wendland(std::sqrt(d2) / radius);
+    if (d2 < r2) sum += kernels::wendland_c2(std::sqrt(d2) / radius);
   }
   return sum;
 }
@@ -64,4 +59,4 @@ double kernel_surface_height(const std::vector<GaugeParticle>& near, Real radius
   return 0.5 * (above + below);
 }
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

@@ -1,4 +1,4 @@
-#include "ryushi/linsolve/model_problems.hpp"
+#include "support/model_problems.hpp"
 
 #include <cmath>
 #include <numbers>

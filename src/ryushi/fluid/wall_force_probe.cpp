@@ -1,4 +1,4 @@
-#include "ryushi/case/wall_force_probe.hpp"
+#include "ryushi/fluid/wall_force_probe.hpp"
 
 #include <fmt/format.h>
 
@@ -6,10 +6,10 @@
 
 #include "ryushi/operators/pair_loop.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 
 template <int dim>
-WallForceProbe<dim>::WallForceProbe(const io::ProbeSpec& spec, const ProbeSetup& setup)
+WallForceProbe<dim>::WallForceProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup)
     : name_(spec.name), region_(spec.region, setup.body_ids, 1e-9 * setup.l0), source_(spec.source) {}
 
 template <int dim>
@@ -20,15 +20,15 @@ std::vector<std::string> WallForceProbe<dim>::columns() const {
 }
 
 template <int dim>
-std::vector<double> WallForceProbe<dim>::sample(const Context<dim>& ctx) {
+std::vector<double> WallForceProbe<dim>::sample(const scheme::Context<dim>& ctx) {
   const Vec<dim> f = force(ctx);
   return std::vector<double>(f.data(), f.data() + dim);
 }
 
 template <int dim>
-Vec<dim> WallForceProbe<dim>::force(const Context<dim>& ctx) {
+Vec<dim> WallForceProbe<dim>::force(const scheme::Context<dim>& ctx) {
   const auto& s = ctx.particles;
-  require_pressure<dim>(s, source_, name_);
+  scheme::require_pressure<dim>(s, source_, name_);
   const auto& x = s.template get<field::Position>();
   const auto& kind = s.template get<field::ParticleKind>();
   const auto& p = s.template get<field::Pressure>();
@@ -65,4 +65,4 @@ Vec<dim> WallForceProbe<dim>::force(const Context<dim>& ctx) {
 template class WallForceProbe<2>;
 template class WallForceProbe<3>;
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

@@ -1,5 +1,5 @@
 #pragma once
-// Probe "wall_force": the total pressure force of the fluid on the region's wall particles
+// scheme::Probe "wall_force": the total pressure force of the fluid on the region's wall particles
 // (columns fx, fy[, fz]; N in 3D, N/m per unit thickness in 2D):
 //
 //   F = sum_{j wall in region} sum_{i fluid, r_ij < re} V0 d/n0 (P_i + P_j) (x_j - x_i)/r_ij^2 w(r_ij),
@@ -20,20 +20,20 @@
 #include <string>
 #include <vector>
 
-#include "ryushi/case/probe.hpp"
+#include "ryushi/scheme/probe.hpp"
 #include "ryushi/geometry/region.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 
 template <int dim>
-class WallForceProbe final : public Probe<dim> {
+class WallForceProbe final : public scheme::Probe<dim> {
  public:
-  WallForceProbe(const io::ProbeSpec& spec, const ProbeSetup& setup);
+  WallForceProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override;
-  std::vector<double> sample(const Context<dim>& ctx) override;
+  std::vector<double> sample(const scheme::Context<dim>& ctx) override;
   /// The force now (reads field::Pressure; InputError naming the probe when it is absent).
-  Vec<dim> force(const Context<dim>& ctx);
+  Vec<dim> force(const scheme::Context<dim>& ctx);
 
  private:
   std::string name_;
@@ -48,4 +48,4 @@ class WallForceProbe final : public Probe<dim> {
 extern template class WallForceProbe<2>;
 extern template class WallForceProbe<3>;
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid

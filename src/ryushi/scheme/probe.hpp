@@ -1,23 +1,19 @@
 #pragma once
 // Probe<dim>: one CSV time series (probes/NAME.csv: time, then the probe's columns), sampled
-// from the run's Context at the cadence of [output] probe_interval (particle_run.cpp). Types
-// are named by [probes.NAME] type and built by make_probe() (probe_registry.cpp):
-//   "field"              FieldProbe          (field_probe.hpp)        column value
-//   "pressure"           PressureProbe       (fluid_probes.hpp)       column pressure
-//   "surface_elevation"  SurfaceElevationProbe (fluid_probes.hpp)     column elevation
-//   "surge_front"        SurgeFrontProbe     (fluid_probes.hpp)       column front
-//   "wall_force"         WallForceProbe      (wall_force_probe.hpp)   columns fx, fy[, fz]
-// A probe selects its particles at every sample (particles move and are reordered).
+// from the run's Context at the cadence of [output] probe_interval (case/particle_run.cpp).
+// A probe type lives beside the physics it reads (fluid/fluid_probes.hpp, ...) and is
+// registered with its keys in case/probe_registry.cpp. A probe selects its particles at every
+// sample (particles move and are reordered).
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "ryushi/case/context.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/case_spec.hpp"
+#include "ryushi/scheme/context.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::scheme {
 
 /// What every probe is built from besides its own spec.
 struct ProbeSetup {
@@ -38,13 +34,11 @@ class Probe {
   virtual std::vector<double> sample(const Context<dim>& ctx) = 0;
 };
 
-/// The probe of spec.type; InputError naming the probe for invalid keys (a non-positive
-/// radius, a zero direction, ...). Key presence and vector lengths are checked by the reader.
-template <int dim>
-std::unique_ptr<Probe<dim>> make_probe(const io::ProbeSpec& spec, const ProbeSetup& setup);
-
 /// Numeric key `key` of spec (its first component), or `fallback` when absent.
-Real probe_number(const io::ProbeSpec& spec, const std::string& key, Real fallback);
+inline Real probe_number(const io::ProbeSpec& spec, const std::string& key, Real fallback) {
+  const auto it = spec.values.find(key);
+  return it == spec.values.end() || it->second.empty() ? fallback : it->second.front();
+}
 
 /// Vector key `key` of spec as a Vec<dim>; InputError naming the probe when absent.
 template <int dim>
@@ -65,4 +59,4 @@ void require_pressure(const ParticleStore<dim>& particles, const io::SourceRef& 
     throw InputError(source.where() + ": probe '" + name + "': no field 'pressure' in this run (a fluid solver writes it)");
 }
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::scheme

@@ -14,12 +14,12 @@
 // whole rows where the surface tilts); a drop above the surface (S well below S_ref / 2) is
 // not read as the surface; and a vertical wall that cuts the kernel cuts S and S_ref alike,
 // so a gauge on the water's edge at a wall reads the elevation there. On a flat resting layer
-// eta sits within a fraction of a spacing of the cells' top (tests/unit/case/kernel_gauge_test.cpp).
+// eta sits within a fraction of a spacing of the cells' top (tests/unit/fluid/kernel_gauge_test.cpp).
 #include <vector>
 
 #include "ryushi/core/types.hpp"
 
-namespace ryushi::cases {
+namespace ryushi::fluid {
 
 /// A fluid particle seen from the gauge's line: its squared distance from the line and its
 /// height along it.
@@ -33,4 +33,4 @@ struct GaugeParticle {
 /// empty.
 double kernel_surface_height(const std::vector<GaugeParticle>& near, Real radius, Real step);
 
-}  // namespace ryushi::cases
+}  // namespace ryushi::fluid
