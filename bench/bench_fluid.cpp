@@ -40,7 +40,7 @@
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/mps_fluid_scheme.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 #include "process_usage.hpp"
 
 namespace {
@@ -82,7 +82,7 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
     const auto it = kv.find(k);
     return it == kv.end() ? fallback : it->second;
   };
-  const io::CaseSpec base = io::read_case(case_file, {"simulation.solver=mps_fluid"});
+  const io::CaseSpec base = cases::read_case(case_file, {"simulation.solver=mps_fluid"});
   const Index n_case = fluid_count<dim>(cases::build_particles<dim>(base).particles);
   const Real l0 = base.simulation.particle_spacing *
                   std::pow(static_cast<double>(n_case) / static_cast<double>(fluid), 1.0 / dim);
@@ -96,7 +96,7 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   if (kv.count("compressibility")) overrides.push_back("mps_fluid.compressibility=" + get("compressibility", ""));
   if (kv.count("dt_per_l0"))
     overrides.push_back(fmt::format("simulation.time_step={}", std::stod(get("dt_per_l0", "")) * l0));
-  const io::CaseSpec spec = io::read_case(case_file, overrides);
+  const io::CaseSpec spec = cases::read_case(case_file, overrides);
   const int steps = std::stoi(get("steps", "3"));
   const int warmup = std::stoi(get("warmup", "3"));
 
@@ -159,7 +159,7 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   const auto stats = scheme.statistics();
   std::printf("%s\n", fmt::format("{},{},{},{},{},{},{},{:.6g},{:.2f},{}{:.3f},{:.2f},{},{:.3f},{:.1f}", dim,
                                   ctx.particles.local_count(), fluid_count<dim>(ctx.particles),
-                                  static_cast<long>(stats.at("pressure_unknowns_max")), spec.mps_fluid.linear_solver,
+                                  static_cast<long>(stats.at("pressure_unknowns_max")), params.solver.type,
                                   num_threads(), steps, l0, init_s, cols, summary(step_ms),
                                   steps ? it_sum / steps : 0.0,
                                   iterations.empty() ? 0 : *std::max_element(iterations.begin(), iterations.end()),
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
   try {
     const std::string case_file =
         kv.count("case") ? kv["case"] : std::string(RYUSHI_SOURCE_DIR "/cases/dam_break_2d/case.toml");
-    const int dim = io::read_case(case_file, {"simulation.solver=mps_fluid"}).simulation.dimension;
+    const int dim = cases::read_case(case_file, {"simulation.solver=mps_fluid"}).simulation.dimension;
     const long fluid = std::stol(argv[1]);
     return dim == 3 ? run<3>(fluid, case_file, kv) : run<2>(fluid, case_file, kv);
   } catch (const std::exception& e) {

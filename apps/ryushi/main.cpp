@@ -14,7 +14,6 @@
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
-#include "ryushi/io/case_reader.hpp"
 
 namespace fs = std::filesystem;
 
@@ -45,13 +44,13 @@ bool render_picture(const fs::path& vtu, const std::string& field, const fs::pat
 int run_case(const std::string& case_file, const std::string& out_dir, int threads,
              const std::vector<std::string>& overrides, bool quiet) {
   if (threads > 0) ryushi::set_num_threads(threads);
-  const auto spec = ryushi::io::read_case(case_file, overrides);
+  const auto spec = ryushi::cases::read_case(case_file, overrides);
   auto sim = ryushi::cases::make_simulation(spec);
   const std::string name = spec.simulation.name.empty() ? fs::path(case_file).stem().string() : spec.simulation.name;
   const fs::path out = out_dir.empty() ? fs::path("out") / name : fs::path(out_dir);
   if (!quiet) {
     std::cout << fmt::format("ryushi {}: case '{}' ({}D, solver '{}'), {} particles, {} threads\n",
-                             RYUSHI_VERSION, name, sim->dimension(), spec.simulation.solver,
+                             RYUSHI_VERSION, name, sim->dimension(), spec.solver_label(),
                              sim->particle_count(), ryushi::num_threads())
               << sim->describe();
   }
@@ -79,10 +78,10 @@ int run_case(const std::string& case_file, const std::string& out_dir, int threa
 }
 
 int check_case(const std::string& case_file, const std::vector<std::string>& overrides) {
-  const auto spec = ryushi::io::read_case(case_file, overrides);
+  const auto spec = ryushi::cases::read_case(case_file, overrides);
   auto sim = ryushi::cases::make_simulation(spec);
   std::cout << fmt::format("{}: ok ({}D, solver '{}', {} bodies, {} particles)\n", case_file, sim->dimension(),
-                           spec.simulation.solver, spec.bodies.size(), sim->particle_count())
+                           spec.solver_label(), spec.bodies.size(), sim->particle_count())
             << sim->describe();
   return 0;
 }

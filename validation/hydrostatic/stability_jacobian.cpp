@@ -54,7 +54,7 @@ scheme::Context<2> tank(int nx, int ny, Real l0, int top, kernels::Packing packi
   store.add<field::Velocity>(); store.add<field::Pressure>(); store.add<field::NumberDensity>();
   auto radius = [&](Real r) { return scheme::Radius{r * l0, kernels::lattice_constants<2>(r, l0, packing)}; };
   neighbors::DomainBox<2> box; box.min = Vec<2>(-10 * l0, -10 * l0); box.max = Vec<2>((nx + 10) * l0, (ny + top + 10) * l0);
-  scheme::Context<2> ctx{std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), {}, l0, radius(2.1), radius(getenv("REGRAD") ? atof(getenv("REGRAD")) : 2.1), radius(getenv("RELAP") ? atof(getenv("RELAP")) : 4.0), 0, 0};
+  scheme::Context<2> ctx(std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), l0, radius(2.1), radius(getenv("REGRAD") ? atof(getenv("REGRAD")) : 2.1), radius(getenv("RELAP") ? atof(getenv("RELAP")) : 4.0));
   ctx.update_neighbors();
   return ctx;
 }
@@ -64,7 +64,8 @@ struct Stepper {
     ctx.update_neighbors(); predict<2>(ctx, params, dt); collide<2>(ctx, params, dt); ctx.update_neighbors();
     auto& n = ctx.particles.get<field::NumberDensity>();
     operators::number_density<2>(ctx.positions(), ctx.neighbors, ctx.number_density.re, std::span<Real>(n.data(), n.size()));
-    mark_free_surface<2>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, params.beta});
+    mark_free_surface<2>(ctx.particles, FreeSurfaceParams{ctx.number_density.lattice.n0, params.beta, 0, ctx.number_density.lattice.neighbours},
+                         ctx.neighbors, ctx.number_density.re);
     std::vector<Real> b(ctx.particles.local_count(), 0.0); source->compute(ctx, params, dt, b);
     if (getenv("HS")) higher_order_source(ctx, dt, b);
     auto sys = assemble_pressure_system<2>(ctx, params, dt, b); solve_pressure<2>(ctx, params, sys, *solver, "s");
@@ -108,7 +109,11 @@ int main(int argc, char** argv) {
   Stepper st{test::water(), make_pressure_source<2>(src), nullptr};
   st.params.gravity = Vec<2>(0, getenv("G") ? -atof(getenv("G")) : -9.81); st.params.solver.tolerance = 1e-13; st.params.pressure_source = src;
   st.params.clamp_negative_pressure = getenv("NOCLAMP") == nullptr;
-  if (const char* g = getenv("GRADIENT")) st.params.pressure_gradient = g;   // minimum | corrected
+  if (const char* g = getenv("GRADIENT")) {  // minimum | corrected | ...
+    const auto* form = io::value_of(all_pressure_gradient_names(), g);
+    if (!form) { std::fprintf(stderr, "unknown GRADIENT=%s\n", g); return 2; }
+    st.params.pressure_gradient = *form;
+  }
   if (const char* s = getenv("SHIFTING")) st.params.shifting = atof(s);      // coefficient
   if (const char* s = getenv("GAMMA")) st.params.relaxation = atof(s);       // mixed source
   if (const char* s = getenv("SRELAX")) st.params.source_relaxation = atof(s);

@@ -83,6 +83,15 @@ double FieldProbe<dim>::sample(const ParticleStore<dim>& particles) const {
   return nan;
 }
 
+scheme::ProbeInfo field_probe_info() {
+  using V = io::KeySchema::Value;
+  return scheme::probe_info<FieldProbe>(
+      {"field",
+       {{"field", V::string, io::dims::none, true, {}, ""},
+        {"statistic", V::string, io::dims::none, false, {"mean", "min", "max", "sum", "count"}, "mean"},
+        {"component", V::string, io::dims::none, false, {"magnitude", "x", "y", "z"}, "magnitude"}}});
+}
+
 template class FieldProbe<2>;
 template class FieldProbe<3>;
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ryushi/scheme/probe.hpp"
+#include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/geometry/region.hpp"
 #include "ryushi/io/case_spec.hpp"
@@ -19,6 +20,8 @@ template <int dim>
 class FieldProbe final : public scheme::Probe<dim> {
  public:
   FieldProbe(const io::ProbeSpec& spec, const std::map<std::string, int>& body_ids, Real tolerance);
+  FieldProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup)
+      : FieldProbe(spec, setup.body_ids, 1e-9 * setup.l0) {}
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"value"}; }
   std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {sample(ctx.particles)}; }
@@ -34,5 +37,8 @@ class FieldProbe final : public scheme::Probe<dim> {
   geometry::Region<dim> region_;
   io::SourceRef source_;
 };
+
+/// The probe type "field" with its keys.
+scheme::ProbeInfo field_probe_info();
 
 }  // namespace ryushi::cases

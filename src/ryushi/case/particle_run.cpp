@@ -51,15 +51,15 @@ scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> p
 }  // namespace
 
 template <int dim>
-ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec) : spec_(spec), ctx_([&] {
+ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec, const Registry& registry) : spec_(spec), ctx_([&] {
   auto setup = build_particles<dim>(spec);
   body_reports_ = std::move(setup.bodies);
   return make_context<dim>(spec, std::move(setup.particles));
 }()) {
-  scheme_ = make_scheme<dim>(spec_);
+  scheme_ = make_scheme<dim>(spec_, registry);
   const auto ids = geometry::body_ids(spec_);
   const scheme::ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity, &spec_};
-  for (const auto& p : spec_.probes) probes_.push_back(make_probe<dim>(p, setup));
+  for (const auto& p : spec_.probes) probes_.push_back(make_probe<dim>(p, setup, registry));
 }
 
 template <int dim>
@@ -134,7 +134,7 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     while (ctx_.time < sim.end_time - eps) {
       const Real dt = scheme_->step(ctx_);
       if (!(dt > 0)) throw SolverError(fmt::format("solver '{}' returned a non-positive time step {} at step {}",
-                                                   sim.solver, dt, ctx_.step));
+                                                   spec_.solver_label(), dt, ctx_.step));
       ctx_.time += dt;
       ++ctx_.step;
       written = false;
@@ -165,7 +165,7 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   s.steps = ctx_.step;
   s.particles = ctx_.particles.local_count();
   s.statistics = scheme_->statistics();
-  s.info["solver"] = sim.solver;
+  s.info["solver"] = spec_.solver_label();
   s.info["dimension"] = std::to_string(dim);
   s.info["threads"] = std::to_string(num_threads());
   s.info["snapshots"] = std::to_string(snapshot);
@@ -180,10 +180,10 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
 template class ParticleRun<2>;
 template class ParticleRun<3>;
 
-std::unique_ptr<Simulation> make_simulation(const io::CaseSpec& spec) {
+std::unique_ptr<Simulation> make_simulation(const io::CaseSpec& spec, const Registry& registry) {
   switch (spec.simulation.dimension) {
-    case 2: return std::make_unique<ParticleRun<2>>(spec);
-    case 3: return std::make_unique<ParticleRun<3>>(spec);
+    case 2: return std::make_unique<ParticleRun<2>>(spec, registry);
+    case 3: return std::make_unique<ParticleRun<3>>(spec, registry);
     default:
       throw InputError(fmt::format("{}: key 'simulation.dimension': must be 2 or 3, got {}", spec.file,
                                    spec.simulation.dimension));

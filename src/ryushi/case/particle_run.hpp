@@ -19,7 +19,7 @@ namespace ryushi::cases {
 template <int dim>
 class ParticleRun final : public Simulation {
  public:
-  explicit ParticleRun(const io::CaseSpec& spec);
+  explicit ParticleRun(const io::CaseSpec& spec, const Registry& registry = builtin_registry());
   int dimension() const override { return dim; }
   long particle_count() const override { return ctx_.particles.local_count(); }
   std::string describe() const override;

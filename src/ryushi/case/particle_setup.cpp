@@ -63,6 +63,10 @@ void apply_initial_conditions(const io::CaseSpec& spec, ParticleStore<dim>& stor
 
 }  // namespace
 
+std::vector<io::TypeSchema> generic_boundary_types() {
+  return {{"initial_velocity", {{"value", io::KeySchema::Value::vector, io::dims::velocity, true, {}, ""}}}};
+}
+
 Real neighbor_radius(const io::CaseSpec& spec) {
   const auto& m = spec.mps;
   return spec.simulation.particle_spacing * std::max({m.re_number_density, m.re_gradient, m.re_laplacian});

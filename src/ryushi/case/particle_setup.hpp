@@ -5,6 +5,7 @@
 
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/geometry/particle_batch.hpp"
+#include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/neighbors/domain_box.hpp"
 
@@ -15,6 +16,10 @@ struct ParticleSetup {
   ParticleStore<dim> particles;
   std::vector<geometry::GenerationReport> bodies;  ///< one per case body, in case order
 };
+
+/// The boundary types every solver accepts: "initial_velocity" (the velocity of the region's
+/// particles at the start).
+std::vector<io::TypeSchema> generic_boundary_types();
 
 /// The case's domain box (simulation.domain_min/max).
 template <int dim>

@@ -3,23 +3,27 @@
 #include <fmt/format.h>
 
 #include "ryushi/case/field_probe.hpp"
+#include "ryushi/case/registry.hpp"
 #include "ryushi/fluid/fluid_probes.hpp"
 #include "ryushi/fluid/wall_force_probe.hpp"
 
 namespace ryushi::cases {
 
-template <int dim>
-std::unique_ptr<scheme::Probe<dim>> make_probe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup) {
-  if (spec.type == "field") return std::make_unique<FieldProbe<dim>>(spec, setup.body_ids, 1e-9 * setup.l0);
-  if (spec.type == "pressure") return std::make_unique<fluid::PressureProbe<dim>>(spec, setup);
-  if (spec.type == "surface_elevation") return std::make_unique<fluid::SurfaceElevationProbe<dim>>(spec, setup);
-  if (spec.type == "surge_front") return std::make_unique<fluid::SurgeFrontProbe<dim>>(spec, setup);
-  if (spec.type == "wall_force") return std::make_unique<fluid::WallForceProbe<dim>>(spec, setup);
-  throw InputError(
-      fmt::format("{}: probe '{}': unknown type '{}'", spec.source.where(), spec.name, spec.type));
+std::vector<scheme::ProbeInfo> register_builtin_probes() {
+  return {field_probe_info(), fluid::pressure_probe_info(), fluid::surface_elevation_probe_info(),
+          fluid::surge_front_probe_info(), fluid::wall_force_probe_info()};
 }
 
-template std::unique_ptr<scheme::Probe<2>> make_probe<2>(const io::ProbeSpec&, const scheme::ProbeSetup&);
-template std::unique_ptr<scheme::Probe<3>> make_probe<3>(const io::ProbeSpec&, const scheme::ProbeSetup&);
+template <int dim>
+std::unique_ptr<scheme::Probe<dim>> make_probe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup,
+                                               const Registry& registry) {
+  const scheme::ProbeInfo* p = registry.find_probe(spec.type);
+  if (!p) throw InputError(fmt::format("{}: probe '{}': unknown type '{}'", spec.source.where(), spec.name, spec.type));
+  if constexpr (dim == 2) return p->make_2d(spec, setup);
+  else return p->make_3d(spec, setup);
+}
+
+template std::unique_ptr<scheme::Probe<2>> make_probe<2>(const io::ProbeSpec&, const scheme::ProbeSetup&, const Registry&);
+template std::unique_ptr<scheme::Probe<3>> make_probe<3>(const io::ProbeSpec&, const scheme::ProbeSetup&, const Registry&);
 
 }  // namespace ryushi::cases

@@ -20,6 +20,11 @@ void ParticlesOnlyScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   stats_["neighbour_entries"] = static_cast<double>(ctx.neighbors.entries());
 }
 
+scheme::SchemeInfo particles_only_scheme_info() {
+  return scheme::scheme_info<ParticlesOnlyScheme>(
+      {"none", "", nullptr, {}}, "no time march: the particles, their number density and free surface");
+}
+
 template class ParticlesOnlyScheme<2>;
 template class ParticlesOnlyScheme<3>;
 

@@ -3,6 +3,7 @@
 // every later solver starts from: number density n_i (8) at re_number_density and the
 // free-surface flag (n_i < beta n0, or the neighbour count; fluid/free_surface.hpp). Useful to check a geometry before a long run.
 #include "ryushi/io/case_spec.hpp"
+#include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
 
 namespace ryushi::cases {
@@ -22,5 +23,8 @@ class ParticlesOnlyScheme final : public scheme::TimeScheme<dim> {
   Real neighbor_beta_;
   std::map<std::string, double> stats_;
 };
+
+/// Solver "none": no section, no boundary types of its own.
+scheme::SchemeInfo particles_only_scheme_info();
 
 }  // namespace ryushi::cases

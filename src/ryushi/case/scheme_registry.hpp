@@ -1,24 +1,22 @@
 #pragma once
-// The registered schemes (simulation.solver values) and the factory that builds the one a case
-// names.
-#include <functional>
+// The built-in solvers (one line each in register_builtin_schemes), and the factory that builds
+// the scheme a case names.
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "ryushi/io/case_spec.hpp"
-#include "ryushi/scheme/time_scheme.hpp"
+#include "ryushi/scheme/scheme_info.hpp"
 
 namespace ryushi::cases {
 
-template <int dim>
-using SchemeFactory = std::function<std::unique_ptr<scheme::TimeScheme<dim>>(const io::CaseSpec&)>;
+struct Registry;
 
-/// Known solver names.
-std::vector<std::string> scheme_names();
+/// Every built-in solver, in the order the docs list them.
+std::vector<scheme::SchemeInfo> register_builtin_schemes();
 
-/// The scheme named by spec.simulation.solver; InputError listing the known names otherwise.
+/// The scheme named by spec.simulation.solvers (one for now); InputError listing the known
+/// names otherwise.
 template <int dim>
-std::unique_ptr<scheme::TimeScheme<dim>> make_scheme(const io::CaseSpec& spec);
+std::unique_ptr<scheme::TimeScheme<dim>> make_scheme(const io::CaseSpec& spec, const Registry& registry);
 
 }  // namespace ryushi::cases

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "ryushi/case/registry.hpp"
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/io/run_summary.hpp"
 
@@ -36,7 +37,8 @@ class Simulation {
   virtual RunResult run(const RunOptions& options) = 0;
 };
 
-/// Builds particles, scheme and probes; throws InputError for anything wrong in the case.
-std::unique_ptr<Simulation> make_simulation(const io::CaseSpec& spec);
+/// Builds particles, scheme and probes from the registry's factories; throws InputError for
+/// anything wrong in the case.
+std::unique_ptr<Simulation> make_simulation(const io::CaseSpec& spec, const Registry& registry = builtin_registry());
 
 }  // namespace ryushi::cases

@@ -137,6 +137,29 @@ double SurgeFrontProbe<dim>::front(const ParticleStore<dim>& particles) const {
   return std::isfinite(front) ? front + 0.5 * l0_ : nan;
 }
 
+scheme::ProbeInfo pressure_probe_info() {
+  using V = io::KeySchema::Value;
+  return scheme::probe_info<PressureProbe>(
+      {"pressure", {{"point", V::vector, io::dims::length, true, {}, ""}, {"radius", V::number, io::dims::length, true, {}, ""}}});
+}
+
+scheme::ProbeInfo surface_elevation_probe_info() {
+  using V = io::KeySchema::Value;
+  return scheme::probe_info<SurfaceElevationProbe>(
+      {"surface_elevation",
+       {{"point", V::vector, io::dims::length, true, {}, ""},
+        {"width", V::number, io::dims::length, false, {}, ""},
+        {"follow", V::string, io::dims::none, false, {}, ""},
+        {"method", V::string, io::dims::none, false, {"top", "kernel"}, "top"},
+        {"radius", V::number, io::dims::length, false, {}, ""}}});
+}
+
+scheme::ProbeInfo surge_front_probe_info() {
+  using V = io::KeySchema::Value;
+  return scheme::probe_info<SurgeFrontProbe>(
+      {"surge_front", {{"direction", V::vector, io::dims::none, true, {}, ""}}});
+}
+
 template class PressureProbe<2>;
 template class PressureProbe<3>;
 template class SurfaceElevationProbe<2>;

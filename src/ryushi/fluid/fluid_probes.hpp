@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "ryushi/scheme/probe.hpp"
+#include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/fluid/motion_law.hpp"
 #include "ryushi/geometry/region.hpp"
 
@@ -91,6 +92,11 @@ class SurgeFrontProbe final : public scheme::Probe<dim> {
   Vec<dim> direction_;
   Real l0_;
 };
+
+/// The probe types "pressure", "surface_elevation" and "surge_front" with their keys.
+scheme::ProbeInfo pressure_probe_info();
+scheme::ProbeInfo surface_elevation_probe_info();
+scheme::ProbeInfo surge_front_probe_info();
 
 extern template class PressureProbe<2>;
 extern template class PressureProbe<3>;

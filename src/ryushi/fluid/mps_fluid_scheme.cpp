@@ -204,6 +204,13 @@ std::map<std::string, double> MpsFluidScheme<dim>::statistics() const {
           {"seconds_correction", seconds_correction_}};
 }
 
+scheme::SchemeInfo mps_fluid_scheme_info() {
+  return scheme::scheme_info<MpsFluidScheme>(
+      {"mps_fluid", "mps_fluid", [](io::TableReader& t, const io::CaseSpec&) -> std::any { return read_mps_fluid_settings(t); },
+       {motion_boundary_schema()}},
+      "incompressible free-surface flow: the semi-implicit MPS step");
+}
+
 template class MpsFluidScheme<2>;
 template class MpsFluidScheme<3>;
 

@@ -33,6 +33,7 @@
 // correction (gradient, velocity/position update, shifting, finiteness check).
 #include <memory>
 
+#include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/pressure_poisson.hpp"
@@ -86,5 +87,8 @@ class MpsFluidScheme final : public scheme::TimeScheme<dim> {
   double seconds_neighbors_ = 0, seconds_explicit_ = 0, seconds_density_ = 0, seconds_assembly_ = 0;
   double seconds_setup_ = 0, seconds_solve_ = 0, seconds_correction_ = 0;
 };
+
+/// Solver "mps_fluid": its name, [mps_fluid] section, boundary types and factories.
+scheme::SchemeInfo mps_fluid_scheme_info();
 
 }  // namespace ryushi::fluid

@@ -157,34 +157,35 @@ void correct(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real 
   auto& store = ctx.particles;
   const Index n = store.local_count();
   const auto& kind = store.template get<field::ParticleKind>();
-  const int form = params.pressure_gradient == "corrected"           ? 1
-                   : params.pressure_gradient == "minimum_corrected" ? 2
-                   : params.pressure_gradient == "surface_corrected" ? 3
-                   : params.pressure_gradient == "symmetric"         ? 4
-                   : params.pressure_gradient == "symmetric_corrected" ? 5
-                   : params.pressure_gradient == "symmetric_relative"  ? 6
-                                                                       : 0;
-  const std::uint8_t* surface = form == 3 ? store.template add<field::FreeSurface>().data() : nullptr;
+  using F = PressureGradientForm;
+  const F form = params.pressure_gradient;
+  const std::uint8_t* surface = form == F::surface_corrected ? store.template add<field::FreeSurface>().data() : nullptr;
   std::vector<Vec<dim>> du(static_cast<std::size_t>(n), Vec<dim>::Zero());
+  const bool mean_moments = form == F::symmetric_corrected || form == F::symmetric_relative;
   const std::vector<MomentMatrix<dim>> mean_moment =
-      form >= 5 ? mean_moment_matrices<dim>(ctx) : std::vector<MomentMatrix<dim>>{};
-  const std::vector<Vec<dim>> mean_zeroth = form == 6 ? mean_zeroth_moments<dim>(ctx) : std::vector<Vec<dim>>{};
+      mean_moments ? mean_moment_matrices<dim>(ctx) : std::vector<MomentMatrix<dim>>{};
+  const std::vector<Vec<dim>> mean_zeroth =
+      form == F::symmetric_relative ? mean_zeroth_moments<dim>(ctx) : std::vector<Vec<dim>>{};
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) return;
     Vec<dim> g;
-    if (form == 1)
-      g = corrected_pressure_gradient_at<dim>(ctx, i);
-    else if (form == 4)
-      g = symmetric_pressure_gradient_at<dim>(ctx, i);
-    else if (form == 5)
-      g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k]);
-    else if (form == 6)
-      g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k], mean_zeroth[k]);
-    else if (form == 2 || (form == 3 && surface[k]))
-      g = corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min);
-    else
-      g = pressure_gradient_at<dim>(ctx, i);
+    switch (form) {
+      case F::corrected: g = corrected_pressure_gradient_at<dim>(ctx, i); break;
+      case F::symmetric: g = symmetric_pressure_gradient_at<dim>(ctx, i); break;
+      case F::symmetric_corrected: g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k]); break;
+      case F::symmetric_relative:
+        g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k], mean_zeroth[k]);
+        break;
+      case F::minimum_corrected:
+        g = corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min);
+        break;
+      case F::surface_corrected:
+        g = surface[k] ? corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min)
+                       : pressure_gradient_at<dim>(ctx, i);
+        break;
+      case F::minimum: g = pressure_gradient_at<dim>(ctx, i); break;
+    }
     du[k] = (-dt / params.density) * g;
   });
   auto& x = store.template get<field::Position>();

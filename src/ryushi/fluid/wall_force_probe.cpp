@@ -62,6 +62,8 @@ Vec<dim> WallForceProbe<dim>::force(const scheme::Context<dim>& ctx) {
   return (std::pow(ctx.l0, dim) * Real(dim) / ctx.gradient.lattice.n0) * total;
 }
 
+scheme::ProbeInfo wall_force_probe_info() { return scheme::probe_info<WallForceProbe>({"wall_force", {}}); }
+
 template class WallForceProbe<2>;
 template class WallForceProbe<3>;
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ryushi/scheme/probe.hpp"
+#include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/geometry/region.hpp"
 
 namespace ryushi::fluid {
@@ -44,6 +45,9 @@ class WallForceProbe final : public scheme::Probe<dim> {
   std::vector<Real> p_;
   neighbors::NeighborList pairs_;
 };
+
+/// The probe type "wall_force" (no keys of its own).
+scheme::ProbeInfo wall_force_probe_info();
 
 extern template class WallForceProbe<2>;
 extern template class WallForceProbe<3>;

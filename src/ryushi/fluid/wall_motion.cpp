@@ -9,6 +9,20 @@
 #include "ryushi/core/parallel.hpp"
 
 namespace ryushi::fluid {
+
+io::TypeSchema motion_boundary_schema() {
+  using V = io::KeySchema::Value;
+  namespace dims = io::dims;
+  // The wall and dummy particles of the region move rigidly by d(t) along `direction`.
+  return {"motion",
+          {{"law", V::string, dims::none, true, {"harmonic", "wave_maker", "table"}, ""},
+           {"direction", V::vector, dims::none, true, {}, ""},
+           {"amplitude", V::number, dims::length, false, {}, ""},
+           {"period", V::number, dims::time, false, {}, ""},
+           {"frequency", V::number, io::per_time, false, {}, ""},
+           {"angular_frequency", V::number, io::per_time, false, {}, ""},
+           {"file", V::string, dims::none, false, {}, ""}}};
+}
 namespace {
 
 std::string where(const io::BoundarySpec& b, const std::string& key) {

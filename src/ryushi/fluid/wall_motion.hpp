@@ -16,6 +16,7 @@
 #include "ryushi/core/particle_store.hpp"
 #include "ryushi/fluid/motion_law.hpp"
 #include "ryushi/geometry/region.hpp"
+#include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_spec.hpp"
 
 namespace ryushi::field {
@@ -28,6 +29,9 @@ struct WallMotionIndex : ScalarField<std::int32_t> { static constexpr std::strin
 }  // namespace ryushi::field
 
 namespace ryushi::fluid {
+
+/// The keys of [boundary.NAME] type = "motion" (the law's keys are checked by wall_motions()).
+io::TypeSchema motion_boundary_schema();
 
 template <int dim>
 struct WallMotion {

@@ -11,23 +11,22 @@
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/case_body_reader.hpp"
 #include "ryushi/io/case_overrides.hpp"
-#include "ryushi/io/case_registry.hpp"
+#include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_shape_reader.hpp"
 #include "ryushi/io/toml_table_reader.hpp"
-#include "ryushi/linsolve/solver_registry.hpp"
 
 namespace ryushi::io {
 
 namespace {
 
-SimulationSpec read_simulation(TableReader& t, const std::string& default_name) {
+SimulationSpec read_simulation(TableReader& t, const std::string& default_name, const CaseSchema& schema) {
   SimulationSpec s;
   s.name = t.optional<std::string>("name", default_name);
   s.dimension = t.required<int>("dimension");
   t.check(s.dimension == 2 || s.dimension == 3, "dimension",
           fmt::format("must be 2 or 3 (got {})", s.dimension));
   const int d = s.dimension;
-  s.solver = t.optional_choice("solver", solver_names(), "none");
+  s.solvers = t.optional_choice_list("solver", schema.solver_names(), s.solvers);
   s.particle_spacing = t.required_quantity("particle_spacing", dims::length);
   t.check(s.particle_spacing > 0, "particle_spacing",
           fmt::format("must be > 0 (got {})", s.particle_spacing));
@@ -90,68 +89,6 @@ OutputSpec read_output(TableReader& t) {
   return o;
 }
 
-StaticSolidSpec read_static_solid(TableReader& t) {
-  StaticSolidSpec s;
-  s.source = t.ref();
-  s.linear_solver = t.optional_choice("linear_solver", linsolve::builtin_solver_names(), s.linear_solver);
-  s.tolerance = t.optional_quantity("tolerance", dims::none, s.tolerance);
-  t.check(s.tolerance > 0 && s.tolerance < 1, "tolerance", fmt::format("must be in (0, 1) (got {})", s.tolerance));
-  s.max_iterations = t.optional<int>("max_iterations", s.max_iterations);
-  t.check(s.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.max_iterations));
-  s.gradient = t.optional_choice("gradient", {"mps", "corrected", "quadratic", "cubic"}, s.gradient);
-  s.surface = t.optional_choice("surface", {"springs", "traction"}, s.surface);
-  s.surface_fit = t.optional_choice("surface_fit", {"quadratic", "cubic"}, s.surface_fit);
-  s.eliminate = t.optional<bool>("eliminate", s.eliminate);
-  s.amg_preconditioner = t.optional_choice("amg_preconditioner", {"auto", "springs", "operator"}, s.amg_preconditioner);
-  t.finish();
-  return s;
-}
-
-MpsFluidSpec read_mps_fluid(TableReader& t) {
-  MpsFluidSpec s;
-  s.source = t.ref();
-  s.pressure_source = t.optional_choice("pressure_source", {"number_density", "mixed"}, s.pressure_source);
-  s.pressure_gradient = t.optional_choice("pressure_gradient", {"minimum", "symmetric", "symmetric_corrected", "symmetric_relative"}, s.pressure_gradient);
-  s.relaxation = t.optional_quantity("relaxation", dims::none, s.relaxation);
-  t.check(s.relaxation >= 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in [0, 1] (got {})", s.relaxation));
-  if (t.has("relaxation_time")) {
-    if (t.has("relaxation")) t.fail("relaxation_time", "give either relaxation (per step) or relaxation_time, not both");
-    t.check(s.pressure_source == "mixed", "relaxation_time",
-            fmt::format("applies to pressure_source = \"mixed\" only (this case has \"{}\")", s.pressure_source));
-    s.relaxation_time = t.optional_quantity("relaxation_time", dims::time, s.relaxation_time);
-    t.check(s.relaxation_time > 0 && std::isfinite(s.relaxation_time), "relaxation_time",
-            fmt::format("must be a time > 0 (got {} s)", s.relaxation_time));
-  }
-  s.source_relaxation = t.optional_quantity("source_relaxation", dims::none, s.source_relaxation);
-  t.check(s.source_relaxation > 0 && s.source_relaxation <= 1, "source_relaxation",
-          fmt::format("must be in (0, 1] (got {})", s.source_relaxation));
-  s.compressibility = t.optional_quantity("compressibility", dims::pressure.pow(-1), s.compressibility);
-  t.check(s.compressibility >= 0, "compressibility", fmt::format("must be >= 0 (got {})", s.compressibility));
-  s.clamp_negative_pressure = t.optional<bool>("clamp_negative_pressure", s.clamp_negative_pressure);
-  s.collision_distance = t.optional_quantity("collision_distance", dims::none, s.collision_distance);
-  t.check(s.collision_distance >= 0 && s.collision_distance < 1, "collision_distance",
-          fmt::format("must be in [0, 1) (in units of particle_spacing; got {})", s.collision_distance));
-  s.restitution = t.optional_quantity("restitution", dims::none, s.restitution);
-  t.check(s.restitution >= 0 && s.restitution <= 1, "restitution", fmt::format("must be in [0, 1] (got {})", s.restitution));
-  s.settle_steps = t.optional<int>("settle_steps", s.settle_steps);
-  t.check(s.settle_steps >= 0, "settle_steps", fmt::format("must be >= 0 (got {})", s.settle_steps));
-  s.dynamic_stabilization = t.optional_quantity("dynamic_stabilization", dims::none, s.dynamic_stabilization);
-  t.check(s.dynamic_stabilization >= 0 && s.dynamic_stabilization <= 1.5, "dynamic_stabilization",
-          fmt::format("must be in [0, 1.5] (in units of particle_spacing; got {})", s.dynamic_stabilization));
-  s.courant = t.optional_quantity("courant", dims::none, s.courant);
-  t.check(s.courant > 0 && s.courant <= 1, "courant", fmt::format("must be in (0, 1] (got {})", s.courant));
-  s.diffusion_number = t.optional_quantity("diffusion_number", dims::none, s.diffusion_number);
-  t.check(s.diffusion_number > 0 && s.diffusion_number <= 1, "diffusion_number",
-          fmt::format("must be in (0, 1] (got {})", s.diffusion_number));
-  s.linear_solver = t.optional_choice("linear_solver", linsolve::builtin_solver_names(), s.linear_solver);
-  s.tolerance = t.optional_quantity("tolerance", dims::none, s.tolerance);
-  t.check(s.tolerance > 0 && s.tolerance < 1, "tolerance", fmt::format("must be in (0, 1) (got {})", s.tolerance));
-  s.max_iterations = t.optional<int>("max_iterations", s.max_iterations);
-  t.check(s.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.max_iterations));
-  t.finish();
-  return s;
-}
-
 /// The registered keys of `schema`, into `values` (SI) and `options`.
 void read_typed_keys(TableReader& t, const TypeSchema& schema, int dimension,
                      std::map<std::string, std::vector<Real>>& values,
@@ -198,20 +135,33 @@ Spec read_typed_entry(const std::string& name, TableReader& t, const CaseSpec& s
   return e;
 }
 
-/// The solver a boundary type acts with ("" for any): a boundary the case's solver would
-/// ignore is an error, not a silent no-op.
-std::string solver_of_boundary(const std::string& type) {
-  if (type == "displacement" || type == "traction" || type == "symmetry") return "static_solid";
-  if (type == "motion") return "mps_fluid";
-  return "";
+/// The solver a boundary type acts with ("" for any), nullptr for an unknown type.
+const TypeSchema* boundary_type(const CaseSchema& schema, const std::string& type, std::string& solver) {
+  solver.clear();
+  if (const TypeSchema* t = find_type(schema.boundaries, type)) return t;
+  for (const auto& s : schema.solvers)
+    if (const TypeSchema* t = find_type(s.boundaries, type)) {
+      solver = s.name;
+      return t;
+    }
+  return nullptr;
 }
 
-BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec) {
-  BoundarySpec b = read_typed_entry<BoundarySpec>(name, t, spec, boundary_types());
-  if (const std::string solver = solver_of_boundary(b.type); !solver.empty() && solver != spec.simulation.solver)
+std::vector<TypeSchema> all_boundary_types(const CaseSchema& schema) {
+  std::vector<TypeSchema> types = schema.boundaries;
+  for (const auto& s : schema.solvers) types.insert(types.end(), s.boundaries.begin(), s.boundaries.end());
+  return types;
+}
+
+BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec, const CaseSchema& schema) {
+  BoundarySpec b = read_typed_entry<BoundarySpec>(name, t, spec, all_boundary_types(schema));
+  // A boundary the case's solvers would ignore is an error, not a silent no-op.
+  std::string solver;
+  boundary_type(schema, b.type, solver);
+  if (!solver.empty() && !spec.runs(solver))
     throw InputError(fmt::format("{}: boundary '{}' of type '{}' acts only with solver '{}' (the case's "
                                  "simulation.solver is '{}')", b.source.where(), name, b.type, solver,
-                                 spec.simulation.solver));
+                                 spec.solver_label()));
   // A `file` (the table of a "motion") is relative to the case file's folder, like csv_file.
   if (auto f = b.options.find("file"); f != b.options.end() && !f->second.empty()) {
     const std::filesystem::path p(f->second), base = std::filesystem::path(spec.file).parent_path();
@@ -221,18 +171,45 @@ BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSp
   return b;
 }
 
-ProbeSpec read_probe(const std::string& name, TableReader& t, const CaseSpec& spec) {
-  ProbeSpec p = read_typed_entry<ProbeSpec>(name, t, spec, probe_types());
+ProbeSpec read_probe(const std::string& name, TableReader& t, const CaseSpec& spec, const CaseSchema& schema) {
+  ProbeSpec p = read_typed_entry<ProbeSpec>(name, t, spec, schema.probes);
   if (auto f = p.options.find("field"); f != p.options.end()) p.field = f->second;
   if (auto s = p.options.find("statistic"); s != p.options.end()) p.statistic = s->second;
   t.finish();
   return p;
 }
 
+/// The settings of every solver the case runs, from its section (an empty table when absent);
+/// a section of a solver the case does not run is an error.
+void read_solver_sections(TableReader& top, CaseSpec& spec, const CaseSchema& schema, const TomlContext& context) {
+  for (const auto& solver : schema.solvers) {
+    if (solver.section.empty()) {
+      if (spec.runs(solver.name) && solver.read) {
+        toml::table empty;
+        TableReader t(empty, "", context, top.line());
+        spec.solver_settings[solver.name] = solver.read(t, spec);
+      }
+      continue;
+    }
+    std::optional<TableReader> t = top.optional_table(solver.section);
+    if (!spec.runs(solver.name)) {
+      if (t)
+        throw InputError(fmt::format("{}: [{}] holds the settings of solver '{}', which this case does not run "
+                                     "(simulation.solver is '{}')", t->ref().where(), solver.section, solver.name,
+                                     spec.solver_label()));
+      continue;
+    }
+    toml::table empty;
+    TableReader section = t ? *t : TableReader(empty, solver.section, context, top.line());
+    spec.solver_settings[solver.name] = solver.read(section, spec);
+    section.finish();
+  }
+}
+
 }  // namespace
 
 CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
-                    const std::vector<std::string>& overrides) {
+                    const std::vector<std::string>& overrides, const CaseSchema& schema) {
   toml::table root;
   try {
     root = toml::parse(toml_text, std::string_view(source_name));
@@ -244,9 +221,9 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   const TomlContext context{source_name, apply_overrides(root, overrides)};
   TableReader top(root, "", context, 1);
   // The top-level tables first, so a misspelt one is reported before what it leaves missing.
-  for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes",
-                           "static_solid", "mps_fluid"})
-    top.node(name);
+  for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes"}) top.node(name);
+  for (const auto& solver : schema.solvers)
+    if (!solver.section.empty()) top.node(solver.section);
   top.finish();
   const std::filesystem::path file(source_name);
   const std::string base_dir = file.parent_path().string();
@@ -255,13 +232,12 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   spec.file = source_name;
   {
     TableReader t = top.required_table("simulation");
-    spec.simulation = read_simulation(t, file.stem().string());
+    spec.simulation = read_simulation(t, file.stem().string(), schema);
   }
   const int d = spec.simulation.dimension;
   if (auto t = top.optional_table("mps")) spec.mps = read_mps(*t);
   if (auto t = top.optional_table("output")) spec.output = read_output(*t);
-  if (auto t = top.optional_table("static_solid")) spec.static_solid = read_static_solid(*t);
-  if (auto t = top.optional_table("mps_fluid")) spec.mps_fluid = read_mps_fluid(*t);
+  read_solver_sections(top, spec, schema, context);
   if (auto t = top.optional_table("materials"))
     for (auto& [name, m] : t->sub_tables()) {
       check_name(*t, name);
@@ -280,22 +256,22 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   if (auto t = top.optional_table("boundary"))
     for (auto& [name, b] : t->sub_tables()) {
       check_name(*t, name);
-      spec.boundaries.push_back(read_boundary(name, b, spec));
+      spec.boundaries.push_back(read_boundary(name, b, spec, schema));
     }
   if (auto t = top.optional_table("probes"))
     for (auto& [name, p] : t->sub_tables()) {
       check_name(*t, name);
-      spec.probes.push_back(read_probe(name, p, spec));
+      spec.probes.push_back(read_probe(name, p, spec, schema));
     }
   return spec;
 }
 
-CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides) {
+CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides, const CaseSchema& schema) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the case file", path));
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_case(text.str(), path, overrides);
+  return parse_case(text.str(), path, overrides, schema);
 }
 
 }  // namespace ryushi::io

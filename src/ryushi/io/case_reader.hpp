@@ -8,18 +8,21 @@
 #include <string_view>
 #include <vector>
 
+#include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_spec.hpp"
 
 namespace ryushi::io {
 
-/// Read and validate the case file at `path`. `overrides` are "a.b.c=VALUE" strings from
-/// `--set`, applied to the parsed tree before validation (see case_overrides.hpp). Relative
-/// paths in the case (a body's csv_file) are resolved against the case file's directory.
-CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Read and validate the case file at `path` against `schema` (the registered solvers,
+/// boundary and probe types: cases::read_case passes the built-in ones). `overrides` are
+/// "a.b.c=VALUE" strings from `--set`, applied to the parsed tree before validation (see
+/// case_overrides.hpp). Relative paths in the case (a body's csv_file) are resolved against the
+/// case file's directory.
+CaseSpec read_case(const std::string& path, const std::vector<std::string>& overrides, const CaseSchema& schema);
 
 /// The same from text; `source_name` names the text in messages and its directory resolves
 /// relative paths.
 CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
-                    const std::vector<std::string>& overrides = {});
+                    const std::vector<std::string>& overrides, const CaseSchema& schema);
 
 }  // namespace ryushi::io

@@ -22,6 +22,18 @@ const BodySpec* CaseSpec::find_body(const std::string& name) const {
   return nullptr;
 }
 
+bool CaseSpec::runs(const std::string& solver) const {
+  for (const auto& s : simulation.solvers)
+    if (s == solver) return true;
+  return false;
+}
+
+std::string CaseSpec::solver_label() const {
+  std::string label;
+  for (const auto& s : simulation.solvers) label += (label.empty() ? "" : " + ") + s;
+  return label;
+}
+
 int CaseSpec::body_id(const std::string& name) const {
   for (std::size_t i = 0; i < bodies.size(); ++i)
     if (bodies[i].name == name) return static_cast<int>(i);

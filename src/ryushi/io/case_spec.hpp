@@ -4,6 +4,7 @@
 // from it. Every key, its unit and its default are documented in docs/case-format.md.
 //
 // Points and vectors are std::vector<Real> of length `dimension` (checked by the reader).
+#include <any>
 #include <map>
 #include <optional>
 #include <string>
@@ -132,7 +133,9 @@ struct MpsSpec {
 struct SimulationSpec {
   std::string name;
   int dimension = 2;
-  std::string solver = "none";   ///< "none": generate and write particles only
+  /// The solvers the run advances, in order (registered in case/scheme_registry.cpp); "none":
+  /// generate and write the particles only.
+  std::vector<std::string> solvers = {"none"};
   Real particle_spacing = 0;     ///< l0, m (required)
   Real end_time = 0;             ///< s
   Real time_step = 0;            ///< s; 0 = chosen by the solver
@@ -146,42 +149,6 @@ struct SimulationSpec {
   Point gravity;                 ///< m/s^2; default zero
 };
 
-/// [static_solid]: the linear solve of solver "static_solid" (structure/static_solid_scheme.hpp).
-struct StaticSolidSpec {
-  std::string linear_solver = "sparse_lu";  ///< a linsolve backend name
-  Real tolerance = 1e-10;                   ///< relative residual
-  int max_iterations = 10000;               ///< iterative backends
-  std::string gradient = "quadratic";       ///< rows (10): "mps" (the seed's), "corrected", "quadratic", "cubic"
-  std::string surface = "traction";         ///< near-surface rows: "springs" (the seed's), "traction"
-  std::string surface_fit = "quadratic";    ///< surface = traction: the near-surface fits, "quadratic" or "cubic"
-  bool eliminate = false;                   ///< solve the displacement-only system (R, D eliminated)
-  /// AMG solvers: the hierarchy's matrix: "auto" (springs in 3D with surface = traction and
-  /// re_laplacian < 3, operator otherwise), "springs" (the springs system), "operator" (the system solved)
-  std::string amg_preconditioner = "auto";
-  SourceRef source;
-};
-
-/// [mps_fluid]: settings of solver "mps_fluid" (fluid/mps_fluid_scheme.hpp, docs/case-format.md).
-struct MpsFluidSpec {
-  std::string pressure_source = "number_density";  ///< "number_density" or "mixed"
-  std::string pressure_gradient = "minimum";  ///< "minimum" or "symmetric"
-  Real relaxation = 0.05;          ///< gamma of the mixed source, [0, 1]
-  Real relaxation_time = 0;        ///< s; > 0: gamma = min(1, dt / relaxation_time) instead
-  Real source_relaxation = 0.2;    ///< factor on the number_density source, (0, 1]
-  Real compressibility = 0;        ///< Pa^-1: alpha rho/dt^2 added to the PPE diagonal
-  bool clamp_negative_pressure = true;  ///< negative solved pressures set to 0
-  Real collision_distance = 0.5;   ///< in units of l0: pairs closer than this collide
-  Real restitution = 0.2;          ///< coefficient of the collision model, [0, 1]
-  int settle_steps = 0;            ///< settled start: steps before t = 0, velocities zeroed (0 = off)
-  Real dynamic_stabilization = 0;  ///< in units of l0: pairs closer are pushed back apart (0 = off)
-  Real courant = 0.2;              ///< dt <= courant l0 / u_max (simulation.time_step = 0)
-  Real diffusion_number = 0.2;     ///< dt <= diffusion_number l0^2 / nu
-  std::string linear_solver = "cg_auto";  ///< linsolve backend of the pressure solve
-  Real tolerance = 1e-9;           ///< relative residual of the pressure solve
-  int max_iterations = 2000;       ///< per pressure solve
-  SourceRef source;
-};
-
 struct CaseSpec {
   std::string file;              ///< path of the case file
   SimulationSpec simulation;
@@ -191,8 +158,20 @@ struct CaseSpec {
   std::vector<BodySpec> bodies;
   std::vector<BoundarySpec> boundaries;
   std::vector<ProbeSpec> probes;
-  StaticSolidSpec static_solid;
-  MpsFluidSpec mps_fluid;
+  /// Per solver of simulation.solvers: its settings as its reader returned them (the
+  /// solver's own type; io/case_schema.hpp).
+  std::map<std::string, std::any> solver_settings;
+
+  /// The settings of solver `name` (its reader's type T); T{}, every default, when the case
+  /// does not run it.
+  template <class T>
+  T settings(const std::string& name) const {
+    const auto it = solver_settings.find(name);
+    return it == solver_settings.end() ? T{} : std::any_cast<const T&>(it->second);
+  }
+  bool runs(const std::string& solver) const;
+  /// "mps_fluid + static_solid": the solvers for messages.
+  std::string solver_label() const;
 
   const MaterialSpec* find_material(const std::string& name) const;
   const BodySpec* find_body(const std::string& name) const;

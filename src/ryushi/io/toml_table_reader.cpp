@@ -218,6 +218,35 @@ std::string TableReader::optional_choice(std::string_view key,
   return required_choice(key, choices);
 }
 
+std::vector<std::string> TableReader::optional_choice_list(std::string_view key,
+                                                          const std::vector<std::string>& choices,
+                                                          std::vector<std::string> fallback) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  std::vector<std::string> out;
+  if (n->is_string()) {
+    out.push_back(required_choice(key, choices));
+    return out;
+  }
+  if (!n->is_array())
+    fail(key, fmt::format("is {}, expected a string or an array of strings (one of {})", toml_type_name(*n),
+                          join(choices)));
+  for (const auto& e : *n->as_array()) {
+    if (!e.is_string())
+      fail_at(&e, key_path(key), fmt::format("element {} is {}, expected a string", out.size(), toml_type_name(e)));
+    const std::string v = e.as_string()->get();
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      const std::string near = closest_match(v, choices);
+      fail_at(&e, key_path(key), fmt::format("'{}' is not allowed (expected one of {}){}", v, join(choices),
+                                             near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
+    }
+    if (std::find(out.begin(), out.end(), v) != out.end()) fail_at(&e, key_path(key), fmt::format("'{}' is given twice", v));
+    out.push_back(v);
+  }
+  if (out.empty()) fail(key, fmt::format("is an empty array, expected at least one of {}", join(choices)));
+  return out;
+}
+
 Real TableReader::to_quantity(const toml::node& n, const std::string& key,
                               const Dimension& dim) const {
   if (n.is_integer()) return static_cast<Real>(n.as_integer()->get());

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ryushi/io/case_spec.hpp"
+#include "ryushi/io/enum_names.hpp"
 #include "ryushi/io/units.hpp"
 
 namespace ryushi::io {
@@ -60,6 +61,16 @@ class TableReader {
   std::string optional_choice(std::string_view key, const std::vector<std::string>& choices,
                               std::string fallback);
 
+  /// A string that must be one of the names of `names`, as its enum value.
+  template <class E>
+  E optional_enum(std::string_view key, const EnumNames<E>& names, E fallback) {
+    return *value_of(names, optional_choice(key, names_of(names), name_of(names, fallback)));
+  }
+
+  /// A string or an array of strings (at least one), each one of `choices`, no repeats.
+  std::vector<std::string> optional_choice_list(std::string_view key, const std::vector<std::string>& choices,
+                                                std::vector<std::string> fallback);
+
   /// A number in SI of dimension `dim`: a TOML number (SI) or a string "NUMBER UNIT".
   Real required_quantity(std::string_view key, const Dimension& dim);
   Real optional_quantity(std::string_view key, const Dimension& dim, Real fallback);
@@ -92,6 +103,8 @@ class TableReader {
 
   /// Throw for the first (in file order) key that was never asked for.
   void finish() const;
+  /// The keys asked for so far, in order (every key this table allows).
+  const std::vector<std::string>& asked_keys() const { return asked_; }
 
  private:
   const toml::node* lookup(std::string_view key) const;

@@ -15,6 +15,43 @@
 
 namespace ryushi::structure {
 
+std::vector<io::TypeSchema> solid_boundary_schemas() {
+  using V = io::KeySchema::Value;
+  namespace dims = io::dims;
+  // `keys` followed by the keys of an exact-solution function (`function` and its parameters),
+  // shared by prescribed displacements and tractions.
+  auto with_function_keys = [](std::vector<io::KeySchema> keys) {
+    const std::vector<io::KeySchema> function_keys = {
+        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
+        {"load", V::number, io::force_per_length, false, {}, ""},
+        {"length", V::number, dims::length, false, {}, ""},
+        {"depth", V::number, dims::length, false, {}, ""},
+        {"stress", V::number, dims::pressure, false, {}, ""},
+        {"radius", V::number, dims::length, false, {}, ""}};
+    keys.insert(keys.end(), function_keys.begin(), function_keys.end());
+    return keys;
+  };
+  return {
+      // Prescribed displacement (constant or an exact solution) on the region.
+      {"displacement",
+       with_function_keys({{"value", V::vector, dims::length, false, {}, ""},
+                           {"components", V::string, dims::none, false, {"all", "x", "y", "z", "xy", "xz", "yz"}, "all"}})},
+      // Traction (force per area) on a face: a flat one with outward `normal`, or a curved one
+      // whose normal points to or away from `center` (`normal_from`, `axis` for a cylinder in
+      // 3D); `pressure` adds t = -p n.
+      {"traction",
+       with_function_keys({{"normal", V::vector, dims::none, false, {}, ""},
+                           {"normal_from", V::string, dims::none, false, {"radial_inward", "radial_outward"}, ""},
+                           {"center", V::vector, dims::length, false, {}, ""},
+                           {"axis", V::vector, dims::none, false, {}, ""},
+                           {"pressure", V::number, dims::pressure, false, {}, ""},
+                           {"value", V::vector, dims::pressure, false, {}, ""}})},
+      // A plane of mirror symmetry through the region's particles, normal to a coordinate axis
+      // (`normal`: outward from the body, across the cut; symmetry_planes.hpp).
+      {"symmetry", {{"normal", V::vector, dims::none, true, {}, ""}}},
+  };
+}
+
 namespace {
 
 std::string where(const io::BoundarySpec& b, const std::string& key) {

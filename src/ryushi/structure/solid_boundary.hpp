@@ -23,11 +23,15 @@
 #include <vector>
 
 #include "ryushi/core/particle_store.hpp"
+#include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
+
+/// The keys of the boundary types "displacement", "traction" and "symmetry".
+std::vector<io::TypeSchema> solid_boundary_schemas();
 
 /// What the boundary conditions do to the solid's particles (indexed by particle).
 template <int dim>

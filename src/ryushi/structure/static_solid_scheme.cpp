@@ -8,6 +8,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/kernels/pair_radius.hpp"
+#include "ryushi/io/toml_table_reader.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
 #include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/solid_recovery.hpp"
@@ -20,19 +21,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-AmgPreconditioner amg_preconditioner_of(const std::string& s) {
-  if (s == "springs") return AmgPreconditioner::springs;
-  if (s == "operator") return AmgPreconditioner::operator_matrix;
-  return AmgPreconditioner::automatic;
-}
-
-RotationDivergenceForm form_of(const std::string& s) {
-  if (s == "mps") return RotationDivergenceForm::mps;
-  if (s == "corrected") return RotationDivergenceForm::corrected;
-  if (s == "cubic") return RotationDivergenceForm::cubic;
-  return RotationDivergenceForm::quadratic;
 }
 
 /// re_i = (re/l0) spacing_i of the solid particles when their spacings differ from l0 (empty:
@@ -60,6 +48,52 @@ std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vec
 }
 
 }  // namespace
+
+const io::EnumNames<RotationDivergenceForm>& gradient_form_names() {
+  static const io::EnumNames<RotationDivergenceForm> names = {{"mps", RotationDivergenceForm::mps},
+                                                              {"corrected", RotationDivergenceForm::corrected},
+                                                              {"quadratic", RotationDivergenceForm::quadratic},
+                                                              {"cubic", RotationDivergenceForm::cubic}};
+  return names;
+}
+
+const io::EnumNames<SurfaceTreatment>& surface_treatment_names() {
+  static const io::EnumNames<SurfaceTreatment> names = {{"springs", SurfaceTreatment::springs},
+                                                        {"traction", SurfaceTreatment::traction}};
+  return names;
+}
+
+const io::EnumNames<AmgPreconditioner>& amg_preconditioner_names() {
+  static const io::EnumNames<AmgPreconditioner> names = {{"auto", AmgPreconditioner::automatic},
+                                                         {"springs", AmgPreconditioner::springs},
+                                                         {"operator", AmgPreconditioner::operator_matrix}};
+  return names;
+}
+
+StaticSolidSettings read_static_solid_settings(io::TableReader& t) {
+  StaticSolidSettings s;
+  s.source = t.ref();
+  s.solver.type = t.optional_choice("linear_solver", linsolve::builtin_solver_names(), s.solver.type);
+  s.solver.tolerance = t.optional_quantity("tolerance", io::dims::none, s.solver.tolerance);
+  t.check(s.solver.tolerance > 0 && s.solver.tolerance < 1, "tolerance",
+          fmt::format("must be in (0, 1) (got {})", s.solver.tolerance));
+  s.solver.max_iterations = t.optional<int>("max_iterations", s.solver.max_iterations);
+  t.check(s.solver.max_iterations >= 1, "max_iterations", fmt::format("must be >= 1 (got {})", s.solver.max_iterations));
+  s.gradient = t.optional_enum("gradient", gradient_form_names(), s.gradient);
+  s.surface = t.optional_enum("surface", surface_treatment_names(), s.surface);
+  static const io::EnumNames<int> fits = {{"quadratic", 2}, {"cubic", 3}};
+  s.surface_fit_order = t.optional_enum("surface_fit", fits, s.surface_fit_order);
+  s.eliminate = t.optional<bool>("eliminate", s.eliminate);
+  s.amg_preconditioner = t.optional_enum("amg_preconditioner", amg_preconditioner_names(), s.amg_preconditioner);
+  return s;
+}
+
+scheme::SchemeInfo static_solid_scheme_info() {
+  return scheme::scheme_info<StaticSolidScheme>(
+      {"static_solid", "static_solid", [](io::TableReader& t, const io::CaseSpec&) -> std::any { return read_static_solid_settings(t); },
+       solid_boundary_schemas()},
+      "thick elastic solids solved statically: one sparse system in u, R, D per particle");
+}
 
 template <int dim>
 void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
@@ -135,7 +169,7 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
       in.mu[static_cast<std::size_t>(i)] = c->mu;
       in.lambda[static_cast<std::size_t>(i)] = c->lambda;
     }
-  in.surface = spec_.static_solid.surface == "springs" ? SurfaceTreatment::springs : SurfaceTreatment::traction;
+  in.surface = settings_.surface;
   in.body_force = loads.body_force;
   if (in.surface == SurfaceTreatment::springs) {
     for (std::size_t i = 0; i < in.body_force.size(); ++i) in.body_force[i] += loads.traction_force[i];
@@ -148,41 +182,38 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   in.fixed_value = loads.fixed_value;
   in.re = re;
   in.n0 = ctx.laplacian.lattice.n0;
-  in.form = form_of(spec_.static_solid.gradient);
-  in.surface_fit_order = spec_.static_solid.surface_fit == "quadratic" ? 2 : 3;
+  in.form = settings_.gradient;
+  in.surface_fit_order = settings_.surface_fit_order;
   in.symmetry = loads.symmetry;
   const SolidSystem sys = assemble_solid_system<dim>(in);
   stats_["assembly_seconds"] = seconds_since(t0);
 
   std::string names;
   for (const int b : solid_bodies) names += (names.empty() ? "'" : ", '") + spec_.bodies[static_cast<std::size_t>(b)].name + "'";
-  linsolve::SolverParams params;
-  params.type = spec_.static_solid.linear_solver;
-  params.tolerance = spec_.static_solid.tolerance;
-  params.max_iterations = spec_.static_solid.max_iterations;
+  linsolve::SolverParams params = settings_.solver;
   // AMG on the 2D displacement-only system: nodal coarsening (both components of a particle
   // coarsened as one) takes 26 iterations where the unknown-based approach takes 58 (1e5 particles,
   // bench/bench_solid.cpp); in 3D it is the other way round (1759 vs 88 at 1e3, re = 3 l0).
-  params.amg_nodal = spec_.static_solid.eliminate && dim == 2;
+  params.amg_nodal = settings_.eliminate && dim == 2;
   // 2D eliminated system: forward Gauss-Seidel down, backward up (2 sweeps a level instead of 4)
   // and strength threshold 0.4: the same 31-32 iterations, a V-cycle ~21 % cheaper; the 1e6
   // cantilever in 55-58 s instead of 62-70 s on the idle VM (bench/README.md, "Static solid 2D
   // 1e6: solver configurations"). The fluid sets its own AMG settings (fluid_params.cpp).
-  if (spec_.static_solid.eliminate && dim == 2) {
+  if (settings_.eliminate && dim == 2) {
     params.amg_strong_threshold = 0.4;
     params.amg_smoother = linsolve::AmgSmoother::forward_backward_gauss_seidel;
   }
   params.system_name = "static solid " + names;
   // The AMG hierarchy from the springs system of the same bodies where the traction rows would
   // make the V-cycle diverge (3D, re < 3 l0; solid_solve.hpp, bench/solid_3d_amg.md).
-  const AmgPreconditioner choice = amg_preconditioner_of(spec_.static_solid.amg_preconditioner);
+  const AmgPreconditioner choice = settings_.amg_preconditioner;
   const bool springs_preconditioner = use_springs_preconditioner(dim, re / ctx.l0, in.surface, choice, params);
   if (choice == AmgPreconditioner::springs && in.surface == SurfaceTreatment::traction && !springs_preconditioner)
     throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"springs\" needs an AMG linear_solver "
                                  "(gmres_amg, bicgstab_amg), got '{}'", spec_.file, params.type));
   SolidSolveResult solved;
   try {
-    solved = solve_solid_system<dim>(sys, params, spec_.static_solid.eliminate, springs_preconditioner ? &in : nullptr);
+    solved = solve_solid_system<dim>(sys, params, settings_.eliminate, springs_preconditioner ? &in : nullptr);
   } catch (const SolverError& e) {
     throw SolverError(std::string(e.what()) +
                       " (a singular system usually means a body is not held against rigid motion: "

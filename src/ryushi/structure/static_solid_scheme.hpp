@@ -13,14 +13,39 @@
 // statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual,
 // preconditioner_seconds and preconditioner_non_zeros (the springs system; 0 without it).
 #include "ryushi/io/case_spec.hpp"
+#include "ryushi/io/enum_names.hpp"
+#include "ryushi/linsolve/linear_solver.hpp"
+#include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
+#include "ryushi/structure/solid_solve.hpp"
+#include "ryushi/structure/solid_system.hpp"
 
 namespace ryushi::structure {
+
+/// [static_solid]: the rows and the linear solve of solver "static_solid" (every key, unit and
+/// default in docs/case-format.md; the defaults are written here only).
+struct StaticSolidSettings {
+  /// keys linear_solver (type), tolerance, max_iterations
+  linsolve::SolverParams solver = {.type = "sparse_lu", .tolerance = 1e-10, .max_iterations = 10000};
+  RotationDivergenceForm gradient = RotationDivergenceForm::quadratic;  ///< rows (10)
+  SurfaceTreatment surface = SurfaceTreatment::traction;                ///< near-surface rows
+  int surface_fit_order = 2;        ///< surface = traction: the near-surface fits, 2 (quadratic) or 3 (cubic)
+  bool eliminate = false;           ///< solve the displacement-only system (R, D eliminated)
+  AmgPreconditioner amg_preconditioner = AmgPreconditioner::automatic;
+  io::SourceRef source;             ///< the section, for errors
+};
+
+const io::EnumNames<RotationDivergenceForm>& gradient_form_names();
+const io::EnumNames<SurfaceTreatment>& surface_treatment_names();
+const io::EnumNames<AmgPreconditioner>& amg_preconditioner_names();
+
+/// Reads [static_solid] (InputError naming the file, line and key for a wrong value).
+StaticSolidSettings read_static_solid_settings(io::TableReader& t);
 
 template <int dim>
 class StaticSolidScheme final : public scheme::TimeScheme<dim> {
  public:
-  explicit StaticSolidScheme(const io::CaseSpec& spec) : spec_(spec) {}
+  explicit StaticSolidScheme(const io::CaseSpec& spec) : spec_(spec), settings_(spec.settings<StaticSolidSettings>("static_solid")) {}
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
   Real step(scheme::Context<dim>&) override { return 0; }
@@ -28,7 +53,11 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
 
  private:
   io::CaseSpec spec_;
+  StaticSolidSettings settings_;
   std::map<std::string, double> stats_;
 };
+
+/// Solver "static_solid": its name, [static_solid] section, boundary types and factories.
+scheme::SchemeInfo static_solid_scheme_info();
 
 }  // namespace ryushi::structure

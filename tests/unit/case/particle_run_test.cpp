@@ -8,8 +8,8 @@
 #include "ryushi/case/scheme_registry.hpp"
 #include "ryushi/case/progress.hpp"
 #include "ryushi/core/check_finite.hpp"
-#include "ryushi/io/case_reader.hpp"
-#include "ryushi/io/case_registry.hpp"
+#include "ryushi/case/registry.hpp"
+#include "ryushi/case/registry.hpp"
 
 namespace ryushi::cases {
 namespace {
@@ -65,14 +65,10 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-TEST(Schemes, SolverNamesOfTheReaderMatchTheRegistry) {
-  EXPECT_EQ(scheme_names(), io::solver_names());
-}
-
 TEST(ParticleRun, MarksExactlyTheOuterLayerOfABlockAsFreeSurface) {
   // With re = 2.1 l0 only the outermost row misses neighbours at distance l0; the second row
   // loses only w(2 l0) = 0.05, so n = n0 - 0.05 > 0.97 n0. Perimeter of 10 x 5: 26 particles.
-  const auto spec = io::parse_case(block_case, "block.toml");
+  const auto spec = cases::parse_case(block_case, "block.toml");
   ParticleRun<2> run(spec);
   EXPECT_EQ(run.particle_count(), 50);
   const fs::path out = scratch("block");
@@ -105,7 +101,7 @@ TEST(ParticleRun, NeighbourCountCriterionMarksTheRowsTheNumberDensityMisses) {
   // n = 0.992 n0: never surface by n); its corners miss two (N = 10, n = 0.985 n0). The inner row
   // (6 particles) has all 12.
   auto count_with = [](const char* beta_n) {
-    const auto spec = io::parse_case(std::string(block_case) + "\n[mps]\nsurface_neighbor_threshold = " + beta_n + "\n",
+    const auto spec = cases::parse_case(std::string(block_case) + "\n[mps]\nsurface_neighbor_threshold = " + beta_n + "\n",
                                      "block.toml");
     ParticleRun<2> run(spec);
     RunOptions options;
@@ -120,7 +116,7 @@ TEST(ParticleRun, NeighbourCountCriterionMarksTheRowsTheNumberDensityMisses) {
 }
 
 TEST(ParticleRun, ProbeOnAMissingFieldIsANamedError) {
-  auto spec = io::parse_case(block_case, "block.toml", {"probes.surface.field=pressure"});
+  auto spec = cases::parse_case(block_case, "block.toml", {"probes.surface.field=pressure"});
   ParticleRun<2> run(spec);
   RunOptions options;
   options.output_dir = scratch("missing_field");
@@ -135,7 +131,7 @@ TEST(ParticleRun, ProbeOnAMissingFieldIsANamedError) {
 }
 
 TEST(ParticleRun, UnknownOutputFieldIsAnErrorAndNothingHalfWritten) {
-  auto spec = io::parse_case(block_case, "block.toml", {"output.fields=[\"number_density\", \"nonsense\"]"});
+  auto spec = cases::parse_case(block_case, "block.toml", {"output.fields=[\"number_density\", \"nonsense\"]"});
   ParticleRun<2> run(spec);
   RunOptions options;
   options.output_dir = scratch("bad_field");

@@ -5,7 +5,7 @@
 #include "probe_run_util.hpp"
 #include "probe_test_util.hpp"
 #include "ryushi/case/probe_registry.hpp"
-#include "ryushi/io/case_registry.hpp"
+#include "ryushi/case/registry.hpp"
 
 namespace ryushi::cases {
 namespace {
@@ -13,22 +13,23 @@ namespace {
 using namespace test;
 
 TEST(ProbeRegistry, EveryReaderTypeIsBuilt) {
-  for (const auto& t : io::probe_types()) {
+  const Registry& r = builtin_registry();
+  for (const auto& p : r.probes) {
     io::ProbeSpec spec =
-        probe_spec(t.type, {Kind::fluid}, {{"point", {0.5, 0.5}}, {"radius", {0.1}}, {"direction", {1, 0}}});
+        probe_spec(p.schema.type, {Kind::fluid}, {{"point", {0.5, 0.5}}, {"radius", {0.1}}, {"direction", {1, 0}}});
     spec.field = "pressure";
-    EXPECT_NO_THROW(make_probe<2>(spec, setup2)) << t.type;
+    EXPECT_NO_THROW(make_probe<2>(spec, setup2, r)) << p.schema.type;
   }
   auto unknown = probe_spec("sonar", {Kind::fluid});
-  EXPECT_THROW(make_probe<2>(unknown, setup2), InputError);
+  EXPECT_THROW(make_probe<2>(unknown, setup2, r), InputError);
 }
 
 std::string error_of(const std::string& text, const std::vector<std::string>& set = {}) {
-  return message_of([&] { io::parse_case(text, "case.toml", set); });
+  return message_of([&] { cases::parse_case(text, "case.toml", set); });
 }
 
 TEST(ProbeReader, KeysAndErrors) {
-  const auto spec = io::parse_case(
+  const auto spec = cases::parse_case(
       tank_case(), "case.toml",
       {"probes.p.type=\"pressure\"", "probes.p.point=[0.05, \"5 mm\"]", "probes.p.radius=\"15 mm\"",
        "probes.p.region.kinds=[\"fluid\"]", "output.probe_interval=\"5 ms\""});
@@ -38,7 +39,7 @@ TEST(ProbeReader, KeysAndErrors) {
   EXPECT_EQ(p.values.at("point"), (std::vector<Real>{0.05, 0.005}));
   EXPECT_DOUBLE_EQ(p.values.at("radius").at(0), 0.015);
   EXPECT_DOUBLE_EQ(spec.output.probe_interval.value(), 0.005);
-  EXPECT_FALSE(io::parse_case(tank_case(), "case.toml").output.probe_interval.has_value());
+  EXPECT_FALSE(cases::parse_case(tank_case(), "case.toml").output.probe_interval.has_value());
 
   const std::vector<std::string> pressure = {"probes.p.type=\"pressure\"", "probes.p.point=[0.05, 0.005]",
                                              "probes.p.region.kinds=[\"fluid\"]"};
@@ -57,7 +58,7 @@ TEST(ProbeReader, KeysAndErrors) {
   e = error_of(tank_case(), {"output.probe_interval=-0.1"});
   EXPECT_NE(e.find("key 'output.probe_interval': must be >= 0"), std::string::npos) << e;
   // Range checks of the builders: when the run is built (`ryushi check`).
-  const auto zero = io::parse_case(tank_case(), "case.toml", {"probes.front.direction=[0, 0]"});
+  const auto zero = cases::parse_case(tank_case(), "case.toml", {"probes.front.direction=[0, 0]"});
   e = message_of([&] { make_simulation(zero); });
   EXPECT_NE(e.find("probe 'front': key 'direction' must not be zero"), std::string::npos) << e;
 }

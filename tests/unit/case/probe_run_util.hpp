@@ -11,7 +11,7 @@
 
 #include "ryushi/case/particle_run.hpp"
 #include "ryushi/core/parallel.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 #include "unit/fluid/water_tank_case.hpp"
 
 namespace ryushi::cases::test {
@@ -75,7 +75,7 @@ inline void expect_times(const std::vector<double>& got, const std::vector<doubl
 
 inline RunResult run_tank(const std::string& name, const std::vector<std::string>& set) {
   set_num_threads(1);  // a 400-particle run: threads only add barrier waits
-  auto spec = io::parse_case(tank_case(), "case.toml", set);
+  auto spec = cases::parse_case(tank_case(), "case.toml", set);
   ParticleRun<2> run(spec);
   RunOptions options;
   options.output_dir = scratch(name);

@@ -160,16 +160,16 @@ TEST(PressureGradient, SymmetricRelativeFormDropsTheSmoothPushAndKeepsTheLocalOn
 TEST(PressureGradient, CaseKeyChoosesTheFormAndRejectsOthersByName) {
   ryushi::test::WaterTank t;
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric\"\n";
-  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "sym.toml", {})).pressure_gradient, "symmetric");
+  EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "sym.toml", {})).pressure_gradient, PressureGradientForm::symmetric);
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric_corrected\"\n";
-  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "symc.toml", {})).pressure_gradient, "symmetric_corrected");
+  EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "symc.toml", {})).pressure_gradient, PressureGradientForm::symmetric_corrected);
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric_relative\"\n";
-  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "symr.toml", {})).pressure_gradient, "symmetric_relative");
+  EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "symr.toml", {})).pressure_gradient, PressureGradientForm::symmetric_relative);
   t.tables.clear();
-  EXPECT_EQ(fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, "minimum");
+  EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, PressureGradientForm::minimum);
   t.tables = "[mps_fluid]\npressure_gradient = \"corrected\"\n";  // diagnostics only: not a case value
   try {
-    io::parse_case(ryushi::test::water_tank_case(t), "bad.toml", {});
+    cases::parse_case(ryushi::test::water_tank_case(t), "bad.toml", {});
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     const std::string what = e.what();

@@ -121,7 +121,7 @@ TEST(KernelGauge, EmptyLineAndErrors) {
   m = message_of([&] { SurfaceElevationProbe<2>(spec, cases::test::setup2); });
   EXPECT_NE(m.find("probe 'p': key 'method' must be \"top\" or \"kernel\""), std::string::npos) << m;
   // The case reader: the keys, their units and the method's names.
-  const auto c = io::parse_case(cases::test::tank_case(), "case.toml",
+  const auto c = cases::parse_case(cases::test::tank_case(), "case.toml",
                                 {"probes.eta.type=\"surface_elevation\"", "probes.eta.point=[0.05, 0]",
                                  "probes.eta.method=\"kernel\"", "probes.eta.radius=\"30 mm\"",
                                  "probes.eta.region.kinds=[\"fluid\"]"});
@@ -129,7 +129,7 @@ TEST(KernelGauge, EmptyLineAndErrors) {
   EXPECT_EQ(eta.options.at("method"), "kernel");
   EXPECT_DOUBLE_EQ(eta.values.at("radius").at(0), 0.03);
   m = message_of([&] {
-    io::parse_case(cases::test::tank_case(), "case.toml",
+    cases::parse_case(cases::test::tank_case(), "case.toml",
                    {"probes.eta.type=\"surface_elevation\"", "probes.eta.point=[0.05, 0]",
                     "probes.eta.method=\"sonar\"", "probes.eta.region.kinds=[\"fluid\"]"});
   });

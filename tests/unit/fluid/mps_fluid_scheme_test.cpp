@@ -12,7 +12,7 @@
 #include "ryushi/core/error.hpp"
 #include "ryushi/fluid/mps_fluid_scheme.hpp"
 #include "ryushi/fluid/outside_domain.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
 #include "unit/fluid/water_tank_case.hpp"
 

@@ -185,7 +185,7 @@ TEST(PressureSource, RelaxationTimeCaseKey) {
   auto read = [](const std::string& mps_fluid, const std::string& name, const std::string& source = "mixed") {
     ryushi::test::WaterTank t;
     t.tables = "[mps_fluid]\npressure_source = \"" + source + "\"\n" + mps_fluid;
-    return fluid_params<2>(io::parse_case(ryushi::test::water_tank_case(t), name, {}));
+    return fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), name, {}));
   };
   EXPECT_DOUBLE_EQ(read("relaxation_time = \"25 ms\"\n", "tau.toml").relaxation_time, 0.025);
   EXPECT_EQ(read("", "default.toml").relaxation_time, 0.0);

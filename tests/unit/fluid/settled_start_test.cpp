@@ -6,7 +6,7 @@
 
 #include "ryushi/case/particle_run.hpp"
 #include "ryushi/core/error.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 #include "unit/fluid/water_tank_case.hpp"
 
 namespace ryushi::fluid {

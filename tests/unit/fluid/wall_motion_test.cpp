@@ -14,7 +14,7 @@
 #include "ryushi/fluid/motion_law.hpp"
 #include "ryushi/fluid/time_step.hpp"
 #include "ryushi/fluid/wall_motion.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 #include "unit/fluid/fluid_test_support.hpp"
 #include "unit/fluid/water_tank_case.hpp"
 
@@ -197,7 +197,7 @@ TEST(WallMotion, ShakenTankWallsFollowTheLawAndCarryTheFluid) {
   // rigidly with the tank) its mean x-shift must be close to A: without the wall motion
   // reaching the fluid it would be 0.
   const std::string text = shaken_tank(harmonic);
-  const auto spec = io::parse_case(text, "shaken.toml", {});
+  const auto spec = cases::parse_case(text, "shaken.toml", {});
   const auto initial = cases::build_particles<2>(spec).particles;
   std::map<std::int64_t, Vec<2>> start;
   for (Index i = 0; i < initial.local_count(); ++i) start[initial.get<field::Id>()[i]] = initial.get<field::Position>()[i];
@@ -245,7 +245,7 @@ TEST(WallMotion, ShakenTankWallsFollowTheLawAndCarryTheFluid) {
 std::string error_of(const std::string& boundary, const std::string& end_time = "0.25") {
   try {
     const std::string text = shaken_tank(boundary, end_time);
-    auto sim = cases::make_simulation(io::parse_case(text, "bad.toml", {}));
+    auto sim = cases::make_simulation(cases::parse_case(text, "bad.toml", {}));
     std::ostringstream log;
     cases::RunOptions options;
     options.output_dir = std::filesystem::temp_directory_path() / "ryushi_fluid_bad_motion";
@@ -304,7 +304,7 @@ TEST(WallMotion, TableFileIsRelativeToTheCaseFile) {
   const auto dir = std::filesystem::temp_directory_path() / "ryushi_motion_rel";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "motion.csv") << "time,displacement\n0,0\n1,0.001\n";
-  const auto spec = io::parse_case(shaken_tank("law = \"table\"\ndirection = [1.0, 0.0]\nfile = \"motion.csv\"\n"),
+  const auto spec = cases::parse_case(shaken_tank("law = \"table\"\ndirection = [1.0, 0.0]\nfile = \"motion.csv\"\n"),
                                    (dir / "case.toml").string(), {});
   const auto motions = wall_motions<2>(spec);
   ASSERT_EQ(motions.size(), 1u);

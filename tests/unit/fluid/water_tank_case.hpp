@@ -8,7 +8,7 @@
 #include <string>
 
 #include "ryushi/case/particle_run.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 
 namespace ryushi::test {
 
@@ -52,7 +52,7 @@ struct FinishedRun {
 /// Runs a case text as NAME.toml, quietly, into the temporary directory ryushi_fluid_NAME.
 inline FinishedRun run_case_text(const std::string& text, const std::string& name) {
   FinishedRun f;
-  f.sim = cases::make_simulation(io::parse_case(text, name + ".toml", {}));
+  f.sim = cases::make_simulation(cases::parse_case(text, name + ".toml", {}));
   std::ostringstream log;
   cases::RunOptions options;
   options.output_dir = std::filesystem::temp_directory_path() / ("ryushi_fluid_" + name);

@@ -202,5 +202,27 @@ TEST(CaseErrors, BoundaryAndProbeRegistry) {
                "'liquid' is not a kind");
 }
 
+/// simulation.solver: one name or a list of registered names, each once; options are read into
+/// enums when the case is read, and a misspelt one lists the choices.
+TEST(CaseErrors, SolverListsAndOptions) {
+  const auto two = replace(small_case, "end_time = 1.0", "end_time = 1.0\nsolver = [\"mps_fluid\", \"static_solid\"]");
+  const CaseSpec c = cases::parse_case(two, "case.toml");
+  EXPECT_EQ(c.simulation.solvers, (std::vector<std::string>{"mps_fluid", "static_solid"}));
+  EXPECT_TRUE(c.runs("static_solid"));
+  EXPECT_EQ(c.solver_label(), "mps_fluid + static_solid");
+  EXPECT_EQ(c.solver_settings.size(), 2u);  // both readers ran on their (absent) sections
+  expect_error(replace(two, "\"static_solid\"]", "\"mps_fluid\"]"), "solver = ", "simulation.solver",
+               "'mps_fluid' is given twice");
+  expect_error(replace(two, "\"static_solid\"]", "\"static_solids\"]"), "solver = ", "simulation.solver",
+               "did you mean 'static_solid'?");
+  expect_error(replace(two, "[\"mps_fluid\", \"static_solid\"]", "[]"), "solver = ", "simulation.solver",
+               "empty array");
+  const auto fluid = replace(small_case, "end_time = 1.0", "end_time = 1.0\nsolver = \"mps_fluid\"") +
+                     "\n[mps_fluid]\npressure_gradient = \"symetric\"\n";
+  expect_error(fluid, "symetric", "mps_fluid.pressure_gradient",
+               "'symetric' is not allowed (expected one of minimum, symmetric, symmetric_corrected, symmetric_relative); "
+               "did you mean 'symmetric'?");
+}
+
 }  // namespace
 }  // namespace ryushi::io

@@ -11,7 +11,7 @@ using test::error_of;
 using test::small_case;
 
 CaseSpec with(const std::vector<std::string>& overrides) {
-  return parse_case(small_case, "case.toml", overrides);
+  return cases::parse_case(small_case, "case.toml", overrides);
 }
 
 TEST(CaseOverrides, NumberStringBoolAndUnits) {

@@ -1,4 +1,4 @@
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +14,10 @@ namespace {
 using test::data_dir;
 
 TEST(CaseReader, SmallCaseHasDefaults) {
-  const CaseSpec c = parse_case(test::small_case, "dir/small.toml");
+  const CaseSpec c = cases::parse_case(test::small_case, "dir/small.toml");
   EXPECT_EQ(c.file, "dir/small.toml");
   EXPECT_EQ(c.simulation.name, "small");  // the file's stem
-  EXPECT_EQ(c.simulation.solver, "none");
+  EXPECT_EQ(c.simulation.solvers, std::vector<std::string>{"none"});
   EXPECT_EQ(c.simulation.time_step, 0.0);
   EXPECT_EQ(c.simulation.gravity, (Point{0, 0}));
   EXPECT_EQ(c.mps.re_number_density, 2.1);
@@ -51,7 +51,7 @@ TEST(CaseReader, SmallCaseHasDefaults) {
 
 TEST(CaseReader, Full2dCaseRoundTrips) {
   const std::string path = data_dir + "/full_2d.toml";
-  const CaseSpec c = read_case(path);
+  const CaseSpec c = cases::read_case(path);
   const SimulationSpec& s = c.simulation;
   EXPECT_EQ(s.name, "dam_break");
   EXPECT_EQ(s.dimension, 2);
@@ -151,7 +151,7 @@ TEST(CaseReader, Full2dCaseRoundTrips) {
 }
 
 TEST(CaseReader, Full3dCaseRoundTrips) {
-  const CaseSpec c = read_case(data_dir + "/full_3d.toml");
+  const CaseSpec c = cases::read_case(data_dir + "/full_3d.toml");
   EXPECT_EQ(c.simulation.name, "full_3d");
   EXPECT_EQ(c.simulation.dimension, 3);
   EXPECT_EQ(c.simulation.gravity, (Point{0, 0, 0}));
@@ -184,7 +184,7 @@ TEST(CaseReader, Full3dCaseRoundTrips) {
 
 TEST(CaseReader, MissingFileIsAnInputError) {
   try {
-    read_case(data_dir + "/no_such_case.toml");
+    cases::read_case(data_dir + "/no_such_case.toml");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_case.toml: cannot open"), std::string::npos);

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ryushi/core/error.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 
 namespace ryushi::io::test {
 
@@ -64,7 +64,7 @@ inline int line_of(const std::string& text, const std::string& needle) {
 /// The InputError message of parsing `text` as "case.toml", or "" if it parsed.
 inline std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
-    parse_case(text, "case.toml", overrides);
+    cases::parse_case(text, "case.toml", overrides);
   } catch (const InputError& e) {
     return e.what();
   } catch (const std::exception& e) {

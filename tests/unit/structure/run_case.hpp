@@ -7,14 +7,14 @@
 #include <string>
 
 #include "ryushi/case/simulation.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 
 namespace ryushi::structure::test {
 
 /// Runs TEXT as NAME.toml, quietly, into the temporary directory ryushi_structure_NAME; returns
 /// the run summary. Case errors propagate (InputError names NAME.toml).
 inline io::RunSummary run_case(const std::string& text, const std::string& name) {
-  const auto spec = io::parse_case(text, name + ".toml", {});
+  const auto spec = cases::parse_case(text, name + ".toml", {});
   auto sim = cases::make_simulation(spec);
   std::ostringstream log;
   cases::RunOptions options;

@@ -5,7 +5,7 @@
 
 #include "ryushi/case/particle_setup.hpp"
 #include "ryushi/core/error.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/exact_solutions.hpp"
@@ -125,7 +125,7 @@ struct RingLoads {
 };
 
 RingLoads ring_loads(const std::string& boundaries) {
-  const auto spec = io::parse_case(ring_case(boundaries), "ring.toml", {});
+  const auto spec = cases::parse_case(ring_case(boundaries), "ring.toml", {});
   RingLoads r{cases::build_particles<2>(spec), {}};
   const auto c = elastic_constants<2>(2e11, 0.3, false);
   const Index n = r.setup.particles.local_count();

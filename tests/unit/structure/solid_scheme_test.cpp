@@ -4,7 +4,8 @@
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
+#include "ryushi/structure/static_solid_scheme.hpp"
 #include "unit/structure/run_case.hpp"
 
 namespace ryushi::structure {
@@ -115,14 +116,17 @@ region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65
     text.insert(text.find("[output]"), "[static_solid]\n" + line + "\n");
     return text;
   };
-  EXPECT_EQ(io::parse_case(block_case(bc), "a.toml", {}).static_solid.surface_fit, "quadratic");
-  EXPECT_EQ(io::parse_case(with("surface_fit = \"cubic\""), "a.toml", {}).static_solid.surface_fit, "cubic");
-  EXPECT_EQ(io::parse_case(with("gradient = \"cubic\""), "a.toml", {}).static_solid.gradient, "cubic");
+  auto settings = [](const std::string& text) {
+    return cases::parse_case(text, "a.toml", {}).settings<StaticSolidSettings>("static_solid");
+  };
+  EXPECT_EQ(settings(block_case(bc)).surface_fit_order, 2);
+  EXPECT_EQ(settings(with("surface_fit = \"cubic\"")).surface_fit_order, 3);
+  EXPECT_EQ(settings(with("gradient = \"cubic\"")).gradient, RotationDivergenceForm::cubic);
   const auto quadratic = run_case(block_case(bc), "fit_quadratic");
   const auto cubic = run_case(with("surface_fit = \"cubic\""), "fit_cubic");
   EXPECT_GT(cubic.statistics.at("non_zeros"), quadratic.statistics.at("non_zeros"));
   try {
-    io::parse_case(with("surface_fit = \"quartic\""), "bad_fit.toml", {});
+    cases::parse_case(with("surface_fit = \"quartic\""), "bad_fit.toml", {});
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();

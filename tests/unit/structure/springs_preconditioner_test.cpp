@@ -8,7 +8,8 @@
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
-#include "ryushi/io/case_reader.hpp"
+#include "ryushi/case/registry.hpp"
+#include "ryushi/structure/static_solid_scheme.hpp"
 #include "unit/structure/run_case.hpp"
 #include "ryushi/kernels/lattice_constants.hpp"
 #include "ryushi/linsolve/hypre_amg.hpp"
@@ -194,16 +195,18 @@ region = { shape = { type = "box", min = [0.65, -0.05, -0.05], max = [0.75, 0.35
 using test::run_case;
 
 TEST(SpringsPreconditionerKey, IsReadWithAutoAsDefault) {
-  EXPECT_EQ(io::parse_case(block_case(""), "a.toml", {}).static_solid.amg_preconditioner, "auto");
+  auto choice = [](const std::string& text) {
+    return cases::parse_case(text, "a.toml", {}).settings<StaticSolidSettings>("static_solid").amg_preconditioner;
+  };
+  EXPECT_EQ(choice(block_case("")), AmgPreconditioner::automatic);
   for (const std::string v : {"auto", "springs", "operator"})
-    EXPECT_EQ(io::parse_case(block_case("amg_preconditioner = \"" + v + "\""), "a.toml", {})
-                  .static_solid.amg_preconditioner, v);
+    EXPECT_EQ(io::name_of(amg_preconditioner_names(), choice(block_case("amg_preconditioner = \"" + v + "\""))), v);
 }
 
 TEST(SpringsPreconditionerKey, BadValueNamesFileAndKey) {
   for (const std::string bad : {"amg_preconditioner = \"jacobi\"", "amg_preconditioner = 1"}) {
     try {
-      io::parse_case(block_case(bad), "bad_pc.toml", {});
+      cases::parse_case(block_case(bad), "bad_pc.toml", {});
       FAIL() << bad << ": no error";
     } catch (const InputError& e) {
       const std::string what = e.what();
