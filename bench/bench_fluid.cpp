@@ -122,10 +122,7 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   fluid::MpsFluidScheme<dim> scheme(params);
   scheme.initialize(ctx);
   const double init_s = std::chrono::duration<double>(Clock::now() - t_init).count();
-  auto advance = [&] {
-    ctx.time += scheme.step(ctx);
-    ++ctx.step;
-  };
+  auto advance = [&] { scheme::step_alone<dim>(scheme, ctx, params.fixed_time_step, params.end_time); };
   for (int s = 0; s < warmup; ++s) advance();
 
   const char* parts[] = {"seconds_neighbor_search", "seconds_explicit",      "seconds_number_density",

@@ -1,18 +1,26 @@
-# Every case under cases/ runs through the CLI (coarse) and must finish with exit code 0.
-# regression_args_<case>: extra arguments that keep a case's run short.
+# Every case under cases/ runs through the CLI (coarse) and must finish with exit code 0 with
+# the probe values of expected/<case>.csv (each within its tolerance, whose reason the file
+# gives; probe_values.py). regression_args_<case>: extra arguments that keep a case's run short.
 # dam_break_2d (mps_fluid, 1 s, ~3200 steps): the first 30 ms (16 steps: release and the
 # start of the collapse), one thread (on a loaded 2-core machine OpenMP's spinning barriers
 # make 2 threads 10x slower; also under ASan).
 set(regression_args_dam_break_2d --set simulation.end_time=0.03 --threads 1)
 # sloshing_2d: 20 ms after a settled start of 20 steps (the case's 1000 take ~10 s; under ASan minutes).
 set(regression_args_sloshing_2d --set simulation.end_time=0.02 --set mps_fluid.settle_steps=20 --threads 1)
+# elastic_wall_2d (mps_fluid + static_solid): 30 ms after a settled start of 50 steps.
+set(regression_args_elastic_wall_2d --set simulation.end_time=0.03 --set mps_fluid.settle_steps=50 --threads 1)
 file(GLOB case_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/cases/*)
 foreach(dir ${case_dirs})
   if(EXISTS ${dir}/case.toml)
     get_filename_component(name ${dir} NAME)
+    set(expected ${CMAKE_CURRENT_SOURCE_DIR}/expected/${name}.csv)
+    if(NOT EXISTS ${expected})
+      message(FATAL_ERROR "cases/${name} has no expected probe values: tests/regression/expected/${name}.csv "
+                          "(tests/regression/probe_values.py write)")
+    endif()
     add_test(NAME regression.${name}
-             COMMAND $<TARGET_FILE:ryushi> run ${dir}/case.toml -o ${CMAKE_CURRENT_BINARY_DIR}/${name}
-                     --quiet ${regression_args_${name}})
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${expected} ${CMAKE_CURRENT_BINARY_DIR}/${name}
+                     $<TARGET_FILE:ryushi> ${dir}/case.toml ${regression_args_${name}})
     add_test(NAME regression.${name}.check COMMAND $<TARGET_FILE:ryushi> check ${dir}/case.toml)
     set_tests_properties(regression.${name} regression.${name}.check PROPERTIES LABELS "regression")
   endif()

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "ryushi/case/probe_registry.hpp"
 #include "ryushi/case/progress.hpp"
@@ -13,42 +15,9 @@
 #include "ryushi/io/csv_series.hpp"
 #include "ryushi/io/pvd_collection.hpp"
 #include "ryushi/io/vtu_writer.hpp"
+#include "ryushi/scheme/time_step.hpp"
 
 namespace ryushi::cases {
-namespace {
-
-template <int dim>
-scheme::Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
-  return scheme::Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0, packing)};
-}
-
-/// The packing n0 and lambda0 are taken from: that of the fluid and solid bodies (walls follow
-/// whatever they enclose); square when there are none. They must agree.
-kernels::Packing reference_packing(const io::CaseSpec& spec) {
-  const io::BodySpec* first = nullptr;
-  for (const auto& b : spec.bodies) {
-    if (b.kind != Kind::fluid && b.kind != Kind::solid) continue;
-    if (!first) first = &b;
-    else if (b.lattice != first->lattice)
-      throw InputError(fmt::format(
-          "{}: body '{}': lattice '{}' differs from the lattice '{}' of body '{}': the reference number "
-          "density n0 comes from one packing, so all fluid and solid bodies must use the same",
-          b.source.where(), b.name, kernels::to_string(b.lattice), kernels::to_string(first->lattice), first->name));
-  }
-  return first ? first->lattice : kernels::Packing::square;
-}
-
-template <int dim>
-scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
-  const Real l0 = spec.simulation.particle_spacing;
-  const auto& m = spec.mps;
-  const kernels::Packing packing = reference_packing(spec);
-  return scheme::Context<dim>(std::move(particles), neighbors::NeighborSearch<dim>(domain_box<dim>(spec), neighbor_radius(spec)),
-                              l0, make_radius<dim>(m.re_number_density, l0, packing),
-                              make_radius<dim>(m.re_gradient, l0, packing), make_radius<dim>(m.re_laplacian, l0, packing));
-}
-
-}  // namespace
 
 template <int dim>
 ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec, const Registry& registry) : spec_(spec), ctx_([&] {
@@ -56,10 +25,39 @@ ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec, const Registry& registry
   body_reports_ = std::move(setup.bodies);
   return make_context<dim>(spec, std::move(setup.particles));
 }()) {
-  scheme_ = make_scheme<dim>(spec_, registry);
+  schemes_ = make_schemes<dim>(spec_, registry);
+  for (const auto& s : schemes_.schemes) transient_ = transient_ || s->transient();
   const auto ids = geometry::body_ids(spec_);
   const scheme::ProbeSetup setup{ids, ctx_.l0, spec_.simulation.gravity, &spec_};
   for (const auto& p : spec_.probes) probes_.push_back(make_probe<dim>(p, setup, registry));
+}
+
+template <int dim>
+Real ParticleRun<dim>::next_time_step() const {
+  Real limit = std::numeric_limits<Real>::infinity();
+  for (const auto& s : schemes_.schemes)
+    if (s->transient()) limit = std::min(limit, s->stable_time_step(ctx_));
+  const auto& sim = spec_.simulation;
+  const Real dt = scheme::next_time_step(limit, sim.time_step, ctx_.time, sim.end_time);
+  if (!std::isfinite(dt))
+    throw DomainError(fmt::format("solver '{}': no time-step limit applies at t = {} s (nothing moves, no gravity, "
+                                  "no viscosity): set simulation.time_step", spec_.solver_label(), ctx_.time));
+  return dt;
+}
+
+template <int dim>
+std::map<std::string, double> ParticleRun<dim>::statistics() const {
+  std::vector<std::pair<std::string, std::map<std::string, double>>> parts;
+  for (std::size_t k = 0; k < schemes_.schemes.size(); ++k)
+    parts.emplace_back(schemes_.names[k], schemes_.schemes[k]->statistics());
+  for (const auto& c : schemes_.couplings) parts.emplace_back(spec_.coupling, c->statistics());
+  std::map<std::string, int> count;
+  for (const auto& [name, stats] : parts)
+    for (const auto& [key, value] : stats) ++count[key];
+  std::map<std::string, double> all;
+  for (const auto& [name, stats] : parts)
+    for (const auto& [key, value] : stats) all[count[key] > 1 ? name + "." + key : key] = value;
+  return all;
 }
 
 template <int dim>
@@ -121,20 +119,25 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     if (probes_with_snapshots) sample_probes();
   };
 
-  ProgressLine progress(log, sim.end_time, options.progress && scheme_->transient(), options.terminal);
-  scheme_->initialize(ctx_);
+  ProgressLine progress(log, sim.end_time, options.progress && transient_, options.terminal);
+  for (auto& s : schemes_.schemes) s->initialize(ctx_);
+  std::vector<scheme::Coupling<dim>*> couplings;
+  for (auto& c : schemes_.couplings) {
+    c->initialize(ctx_);
+    couplings.push_back(c.get());
+  }
+  scheme::CouplingExchange<dim> exchange(couplings);
   write_output();
   if (!probes_with_snapshots) sample_probes();
-  if (scheme_->transient()) {
+  if (transient_) {
     Real next_output = spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
     const Real eps = 1e-12 * std::max<Real>(1, sim.end_time);
     bool written = true;
     Real next_probe = probe_interval;
     bool probed = true;
     while (ctx_.time < sim.end_time - eps) {
-      const Real dt = scheme_->step(ctx_);
-      if (!(dt > 0)) throw SolverError(fmt::format("solver '{}' returned a non-positive time step {} at step {}",
-                                                   spec_.solver_label(), dt, ctx_.step));
+      const Real dt = next_time_step();
+      for (auto& s : schemes_.schemes) s->step(ctx_, dt, exchange);
       ctx_.time += dt;
       ++ctx_.step;
       written = false;
@@ -164,7 +167,7 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   s.simulated_time = ctx_.time;
   s.steps = ctx_.step;
   s.particles = ctx_.particles.local_count();
-  s.statistics = scheme_->statistics();
+  s.statistics = statistics();
   s.info["solver"] = spec_.solver_label();
   s.info["dimension"] = std::to_string(dim);
   s.info["threads"] = std::to_string(num_threads());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ryushi/case/particle_setup.hpp"
+#include "ryushi/case/scheme_registry.hpp"
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/scheme/probe.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
@@ -28,10 +29,17 @@ class ParticleRun final : public Simulation {
   const scheme::Context<dim>& context() const { return ctx_; }
 
  private:
+  /// The step from now: the fixed step, or the smallest limit of the transient schemes, landing
+  /// on end_time. DomainError when nothing limits it and no step is fixed.
+  Real next_time_step() const;
+  /// Every scheme's and coupling's statistics; a key two of them report is kept as SOLVER.key.
+  std::map<std::string, double> statistics() const;
+
   io::CaseSpec spec_;
   std::vector<geometry::GenerationReport> body_reports_;
   scheme::Context<dim> ctx_;
-  std::unique_ptr<scheme::TimeScheme<dim>> scheme_;
+  SchemeSet<dim> schemes_;
+  bool transient_ = false;  ///< some scheme marches in time
   std::vector<std::unique_ptr<scheme::Probe<dim>>> probes_;
 };
 

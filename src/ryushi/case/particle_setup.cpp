@@ -1,5 +1,7 @@
 #include "ryushi/case/particle_setup.hpp"
 
+#include "ryushi/kernels/lattice_constants.hpp"
+
 #include <fmt/format.h>
 
 #include "ryushi/geometry/body_generator.hpp"
@@ -10,6 +12,28 @@
 
 namespace ryushi::cases {
 namespace {
+
+template <int dim>
+scheme::Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
+  return scheme::Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0, packing)};
+}
+
+/// The packing n0 and lambda0 are taken from: that of the fluid and solid bodies (walls follow
+/// whatever they enclose); square when there are none. They must agree.
+kernels::Packing reference_packing(const io::CaseSpec& spec) {
+  const io::BodySpec* first = nullptr;
+  for (const auto& b : spec.bodies) {
+    if (b.kind != Kind::fluid && b.kind != Kind::solid) continue;
+    if (!first) first = &b;
+    else if (b.lattice != first->lattice)
+      throw InputError(fmt::format(
+          "{}: body '{}': lattice '{}' differs from the lattice '{}' of body '{}': the reference number "
+          "density n0 comes from one packing, so all fluid and solid bodies must use the same",
+          b.source.where(), b.name, kernels::to_string(b.lattice), kernels::to_string(first->lattice), first->name));
+  }
+  return first ? first->lattice : kernels::Packing::square;
+}
+
 
 using geometry::to_vec;
 using neighbors::format_point;
@@ -79,6 +103,16 @@ neighbors::DomainBox<dim> domain_box(const io::CaseSpec& spec) {
 }
 
 template <int dim>
+scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles) {
+  const Real l0 = spec.simulation.particle_spacing;
+  const auto& m = spec.mps;
+  const kernels::Packing packing = reference_packing(spec);
+  return scheme::Context<dim>(std::move(particles), neighbors::NeighborSearch<dim>(domain_box<dim>(spec), neighbor_radius(spec)),
+                              l0, make_radius<dim>(m.re_number_density, l0, packing),
+                              make_radius<dim>(m.re_gradient, l0, packing), make_radius<dim>(m.re_laplacian, l0, packing));
+}
+
+template <int dim>
 ParticleSetup<dim> build_particles(const io::CaseSpec& spec) {
   ParticleSetup<dim> setup;
   setup.bodies = geometry::generate_bodies<dim>(spec, setup.particles);
@@ -100,6 +134,8 @@ ParticleSetup<dim> build_particles(const io::CaseSpec& spec) {
 
 template neighbors::DomainBox<2> domain_box<2>(const io::CaseSpec&);
 template neighbors::DomainBox<3> domain_box<3>(const io::CaseSpec&);
+template scheme::Context<2> make_context<2>(const io::CaseSpec&, ParticleStore<2>);
+template scheme::Context<3> make_context<3>(const io::CaseSpec&, ParticleStore<3>);
 template ParticleSetup<2> build_particles<2>(const io::CaseSpec&);
 template ParticleSetup<3> build_particles<3>(const io::CaseSpec&);
 

@@ -8,6 +8,7 @@
 #include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/neighbors/domain_box.hpp"
+#include "ryushi/scheme/context.hpp"
 
 namespace ryushi::cases {
 
@@ -29,6 +30,12 @@ neighbors::DomainBox<dim> domain_box(const io::CaseSpec& spec);
 /// of build_particles uses cells of this size, the neighbour search's own grid, so the search
 /// takes its fast (already sorted) path.
 Real neighbor_radius(const io::CaseSpec& spec);
+
+/// The run's Context over `particles`: the domain, the neighbour search at the largest radius,
+/// and the MPS radii of [mps] with the lattice constants of the bodies' packing (InputError
+/// when fluid and solid bodies use different packings).
+template <int dim>
+scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles);
 
 /// Throws InputError naming the body (and file/line) when bodies overlap (two particles of
 /// different bodies closer than half a spacing), a particle lies outside the domain, or a body

@@ -8,12 +8,9 @@
 namespace ryushi::cases {
 
 ProgressLine::ProgressLine(std::ostream& out, Real end_time, bool enabled, bool terminal)
-    : out_(out), end_time_(end_time), enabled_(enabled), terminal_(terminal),
-      start_(std::chrono::steady_clock::now()) {}
+    : out_(out), end_time_(end_time), enabled_(enabled), terminal_(terminal) {}
 
-double ProgressLine::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
+double ProgressLine::elapsed() const { return clock_.seconds(); }
 
 std::string ProgressLine::format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";

@@ -1,9 +1,9 @@
 #pragma once
 // A progress line for long runs: step, simulated time, wall time and estimated time left.
 // On a terminal the line is redrawn in place; otherwise one line is printed every few seconds.
-#include <chrono>
 #include <iosfwd>
 
+#include "ryushi/core/timer.hpp"
 #include "ryushi/core/types.hpp"
 
 namespace ryushi::cases {
@@ -29,7 +29,7 @@ class ProgressLine {
   Real end_time_;
   bool enabled_;
   bool terminal_;
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch clock_;
   double last_print_ = -1e30;
 };
 

@@ -13,6 +13,12 @@ const scheme::SchemeInfo* Registry::find_scheme(const std::string& name) const {
   return nullptr;
 }
 
+const scheme::CouplingInfo* Registry::find_coupling(const std::string& name) const {
+  for (const auto& c : couplings)
+    if (c.schema.name == name) return &c;
+  return nullptr;
+}
+
 const scheme::ProbeInfo* Registry::find_probe(const std::string& type) const {
   for (const auto& p : probes)
     if (p.schema.type == type) return &p;
@@ -28,13 +34,15 @@ std::vector<std::string> Registry::scheme_names() const {
 io::CaseSchema Registry::case_schema() const {
   io::CaseSchema c;
   for (const auto& s : schemes) c.solvers.push_back(s.schema);
+  for (const auto& k : couplings) c.couplings.push_back(k.schema);
   for (const auto& p : probes) c.probes.push_back(p.schema);
   c.boundaries = boundaries;
   return c;
 }
 
 const Registry& builtin_registry() {
-  static const Registry r{register_builtin_schemes(), register_builtin_probes(), generic_boundary_types()};
+  static const Registry r{register_builtin_schemes(), register_builtin_couplings(), register_builtin_probes(),
+                          generic_boundary_types()};
   return r;
 }
 

@@ -15,17 +15,20 @@ namespace ryushi::cases {
 
 struct Registry {
   std::vector<scheme::SchemeInfo> schemes;
+  std::vector<scheme::CouplingInfo> couplings;
   std::vector<scheme::ProbeInfo> probes;
   std::vector<io::TypeSchema> boundaries;  ///< boundary types that act with any solver
 
   const scheme::SchemeInfo* find_scheme(const std::string& name) const;
+  const scheme::CouplingInfo* find_coupling(const std::string& name) const;
   const scheme::ProbeInfo* find_probe(const std::string& type) const;
   std::vector<std::string> scheme_names() const;
   /// What the case reader needs: solvers with sections and readers, typed tables and keys.
   io::CaseSchema case_schema() const;
 };
 
-/// The built-in solvers and probes (register_builtin_schemes, register_builtin_probes).
+/// The built-in solvers, couplings and probes (register_builtin_schemes,
+/// register_builtin_couplings, register_builtin_probes).
 const Registry& builtin_registry();
 
 /// Read / parse a case against `registry` (io::read_case, io::parse_case).

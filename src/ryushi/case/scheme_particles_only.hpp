@@ -15,7 +15,7 @@ class ParticlesOnlyScheme final : public scheme::TimeScheme<dim> {
       : beta_(spec.mps.surface_threshold), neighbor_beta_(spec.mps.surface_neighbor_threshold) {}
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
-  Real step(scheme::Context<dim>&) override { return 0; }
+  void step(scheme::Context<dim>&, Real, scheme::Exchange<dim>&) override {}
   std::map<std::string, double> statistics() const override { return stats_; }
 
  private:

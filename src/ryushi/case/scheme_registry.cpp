@@ -7,6 +7,7 @@
 #include "ryushi/case/scheme_particles_only.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/fluid/mps_fluid_scheme.hpp"
+#include "ryushi/fsi/fluid_solid_coupling.hpp"
 #include "ryushi/structure/static_solid_scheme.hpp"
 
 namespace ryushi::cases {
@@ -15,21 +16,32 @@ std::vector<scheme::SchemeInfo> register_builtin_schemes() {
   return {particles_only_scheme_info(), structure::static_solid_scheme_info(), fluid::mps_fluid_scheme_info()};
 }
 
+std::vector<scheme::CouplingInfo> register_builtin_couplings() { return {fsi::fluid_solid_coupling_info()}; }
+
 template <int dim>
-std::unique_ptr<scheme::TimeScheme<dim>> make_scheme(const io::CaseSpec& spec, const Registry& registry) {
-  const auto& solvers = spec.simulation.solvers;
-  if (solvers.size() != 1)
-    throw InputError(fmt::format("{}: key 'simulation.solver': one solver per run (got '{}')", spec.file,
-                                 spec.solver_label()));
-  const scheme::SchemeInfo* s = registry.find_scheme(solvers.front());
-  if (!s)
-    throw InputError(fmt::format("{}: key 'simulation.solver': unknown solver '{}' (known: {})", spec.file,
-                                 solvers.front(), fmt::join(registry.scheme_names(), ", ")));
-  if constexpr (dim == 2) return s->make_2d(spec);
-  else return s->make_3d(spec);
+SchemeSet<dim> make_schemes(const io::CaseSpec& spec, const Registry& registry) {
+  SchemeSet<dim> set;
+  for (const auto& name : spec.simulation.solvers) {
+    const scheme::SchemeInfo* s = registry.find_scheme(name);
+    if (!s)
+      throw InputError(fmt::format("{}: key 'simulation.solver': unknown solver '{}' (known: {})", spec.file, name,
+                                   fmt::join(registry.scheme_names(), ", ")));
+    if constexpr (dim == 2) set.schemes.push_back(s->make_2d(spec));
+    else set.schemes.push_back(s->make_3d(spec));
+    set.names.push_back(name);
+  }
+  if (!spec.coupling.empty()) {
+    const scheme::CouplingInfo* c = registry.find_coupling(spec.coupling);
+    if (!c) throw InputError(fmt::format("{}: unknown coupling '{}'", spec.file, spec.coupling));
+    if constexpr (dim == 2) set.couplings.push_back(c->make_2d(spec));
+    else set.couplings.push_back(c->make_3d(spec));
+  } else if (set.schemes.size() > 1) {
+    throw InputError(fmt::format("{}: key 'simulation.solver': no coupling joins {}", spec.file, spec.solver_label()));
+  }
+  return set;
 }
 
-template std::unique_ptr<scheme::TimeScheme<2>> make_scheme<2>(const io::CaseSpec&, const Registry&);
-template std::unique_ptr<scheme::TimeScheme<3>> make_scheme<3>(const io::CaseSpec&, const Registry&);
+template SchemeSet<2> make_schemes<2>(const io::CaseSpec&, const Registry&);
+template SchemeSet<3> make_schemes<3>(const io::CaseSpec&, const Registry&);
 
 }  // namespace ryushi::cases

@@ -14,9 +14,20 @@ struct Registry;
 /// Every built-in solver, in the order the docs list them.
 std::vector<scheme::SchemeInfo> register_builtin_schemes();
 
-/// The scheme named by spec.simulation.solvers (one for now); InputError listing the known
-/// names otherwise.
+/// Every built-in coupling of several solvers.
+std::vector<scheme::CouplingInfo> register_builtin_couplings();
+
+/// The schemes of a run, in the order they step, and the couplings between them.
 template <int dim>
-std::unique_ptr<scheme::TimeScheme<dim>> make_scheme(const io::CaseSpec& spec, const Registry& registry);
+struct SchemeSet {
+  std::vector<std::unique_ptr<scheme::TimeScheme<dim>>> schemes;
+  std::vector<std::string> names;  ///< of schemes, the solver names
+  std::vector<std::unique_ptr<scheme::Coupling<dim>>> couplings;
+};
+
+/// The schemes named by spec.simulation.solvers and the coupling spec.coupling; InputError
+/// listing the known names for an unknown one.
+template <int dim>
+SchemeSet<dim> make_schemes(const io::CaseSpec& spec, const Registry& registry);
 
 }  // namespace ryushi::cases

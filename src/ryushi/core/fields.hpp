@@ -50,5 +50,8 @@ struct FreeSurface : ScalarField<std::uint8_t> { static constexpr std::string_vi
 struct Displacement : VectorField { static constexpr std::string_view label = "displacement"; };
 struct Rotation : RotationField { static constexpr std::string_view label = "rotation"; };
 struct Divergence : ScalarField<Real> { static constexpr std::string_view label = "divergence"; };
+/// The force other physics exert on the particle (N; N/m per unit thickness in 2D): written by
+/// a coupling (fsi/), taken as a load by the structure schemes.
+struct ExternalForce : VectorField { static constexpr std::string_view label = "external_force"; };
 
 }  // namespace ryushi::field

@@ -15,6 +15,7 @@
 
 #include "ryushi/scheme/context.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 
 namespace ryushi::fluid {
 
@@ -27,6 +28,7 @@ Index correct_close_pairs(scheme::Context<dim>& ctx, Real distance, Real dt, Rul
   auto& x = store.template get<field::Position>();
   auto& u = store.template get<field::Velocity>();
   const auto& kind = store.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(store);
   const Real d2 = distance * distance;
   std::vector<Vec<dim>> du(static_cast<std::size_t>(n), Vec<dim>::Zero());
   const Index pairs = parallel_sum(n, Index{0}, [&](Index i) -> Index {
@@ -35,7 +37,7 @@ Index correct_close_pairs(scheme::Context<dim>& ctx, Real distance, Real dt, Rul
     Index count = 0;
     for (const Index j : ctx.neighbors.of(i)) {
       const auto l = static_cast<std::size_t>(j);
-      if (j == i || !has_pressure(kind[l])) continue;
+      if (j == i || !carrier[l]) continue;
       const Vec<dim> dx = x[l] - x[k];
       const Real r2 = dx.squaredNorm();
       if (r2 >= d2 || r2 <= 0) continue;

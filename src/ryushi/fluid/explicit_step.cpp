@@ -1,6 +1,7 @@
 #include "ryushi/fluid/explicit_step.hpp"
 
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/operators/pair_loop.hpp"
 
 namespace ryushi::fluid {
@@ -12,6 +13,7 @@ void predict(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real 
   auto& x = store.template get<field::Position>();
   auto& u = store.template get<field::Velocity>();
   const auto& kind = store.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(store);
   const std::span<const Vec<dim>> xs(x.data(), x.size());
   const Real re = ctx.laplacian.re;
   const Real c = 2 * Real(dim) / (ctx.laplacian.lattice.lambda0 * ctx.laplacian.lattice.n0);
@@ -24,7 +26,7 @@ void predict(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real 
       operators::for_each_weighted_neighbor<dim>(i, xs, ctx.neighbors.of(i), re,
                                                  [&](Index j, const Vec<dim>&, Real, Real w) {
                                                    const auto l = static_cast<std::size_t>(j);
-                                                   if (has_pressure(kind[l])) lap += (u[l] - u[k]) * w;
+                                                   if (carrier[l]) lap += (u[l] - u[k]) * w;
                                                  });
     acceleration[k] = params.viscosity * c * lap + params.gravity;
   });

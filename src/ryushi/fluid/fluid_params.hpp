@@ -81,6 +81,9 @@ struct MpsFluidParams : MpsFluidSettings {
   /// with remove_fluid_outside_domain: the run stops once more than this fraction of the
   /// initial fluid particles has been removed
   Real max_fluid_removed = 0.05;
+  /// Solid particles closer than this (in l0) to a fluid particle carry a pressure, as a tank's
+  /// two wall layers do (pressure_carriers.hpp). Not a case key.
+  Real solid_wall_reach = 2.5;
   Real shifting = 0;            ///< a of the particle shifting (0 = off; shifting.hpp); not a case key yet
   /// Every this many steps the particles are put back in the neighbour search's spatial
   /// (Morton cell) order (scheme::Context::reorder), so the search takes its sorted fast path
@@ -104,9 +107,5 @@ Real relaxation_per_step(const MpsFluidParams<dim>& p, Real dt) {
 /// case, for now).
 template <int dim>
 MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec);
-
-/// Particles that carry a pressure: fluid and wall (wall particles take part in the pressure
-/// solve). Dummy particles behind the walls only count toward the number density.
-constexpr bool has_pressure(Kind k) { return k == Kind::fluid || k == Kind::wall; }
 
 }  // namespace ryushi::fluid

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "ryushi/fluid/kernel_gauge.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/fluid/wall_motion.hpp"
 
 namespace ryushi::fluid {
@@ -46,13 +47,12 @@ template <int dim>
 double PressureProbe<dim>::pressure(const ParticleStore<dim>& particles) const {
   scheme::require_pressure<dim>(particles, source_, name_);
   const auto& x = particles.template get<field::Position>();
-  const auto& kind = particles.template get<field::ParticleKind>();
   const auto& p = particles.template get<field::Pressure>();
   double sum = 0;
   long count = 0;
   for (Index i : region_.select(particles)) {
     const auto k = static_cast<std::size_t>(i);
-    if ((kind[k] == Kind::fluid || kind[k] == Kind::wall) && (x[k] - point_).norm() <= radius_) {
+    if (carries_pressure(particles, k) && (x[k] - point_).norm() <= radius_) {
       sum += p[k];
       ++count;
     }

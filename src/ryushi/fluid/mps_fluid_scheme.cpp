@@ -3,17 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/core/timer.hpp"
 #include "ryushi/fluid/collision.hpp"
 #include "ryushi/fluid/dynamic_stabilization.hpp"
 #include "ryushi/fluid/explicit_step.hpp"
 #include "ryushi/fluid/free_surface.hpp"
 #include "ryushi/fluid/outside_domain.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/fluid/pressure_gradient.hpp"
 #include "ryushi/fluid/pressure_poisson.hpp"
 #include "ryushi/fluid/shifting.hpp"
@@ -24,10 +25,6 @@
 
 namespace ryushi::fluid {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 template <int dim>
 void update_number_density(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params) {
@@ -51,7 +48,7 @@ void restore_spatial_order(scheme::Context<dim>& ctx) {
 
 /// NumericalError naming the first fluid particle with a non-finite position, velocity or pressure.
 template <int dim>
-void check_fluid_finite(const scheme::Context<dim>& ctx, long step, Real time) {
+void check_fluid_finite(const scheme::Context<dim>& ctx, const std::string& when) {
   const auto& s = ctx.particles;
   const auto& kind = s.template get<field::ParticleKind>();
   const auto& x = s.template get<field::Position>();
@@ -68,9 +65,9 @@ void check_fluid_finite(const scheme::Context<dim>& ctx, long step, Real time) {
   std::string where;
   for (int a = 0; a < dim; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", x[k][a]);
   throw NumericalError(fmt::format(
-      "solver 'mps_fluid': step {} (t = {:.6g} s): particle {} (id {}) at ({}) has a non-finite "
+      "solver 'mps_fluid': {}: particle {} (id {}) at ({}) has a non-finite "
       "velocity, position or pressure (pressure {}); try a smaller time step or Courant number",
-      step, time, n - bad, s.template get<field::Id>()[k], where, p[k]));
+      when, n - bad, s.template get<field::Id>()[k], where, p[k]));
 }
 
 }  // namespace
@@ -96,81 +93,95 @@ void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   fluid_initial_ = static_cast<Index>(std::count(kind.begin(), kind.begin() + ctx.particles.local_count(), Kind::fluid));
   ctx.update_neighbors();
+  mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
   update_number_density<dim>(ctx, params_);
+  // Settled start: full steps before t = 0, walls fixed, the fluid's velocities zeroed after each.
   for (int s = 0; s < params_.settle_steps; ++s) {
-    advance(ctx, true);
+    const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time);
+    const std::string when = fmt::format("settle step {} (before t = 0)", settle_steps_done_ + 1);
+    pressure_phase(ctx, dt, when, true);
+    correction_phase(ctx, dt, when, true);
     ++settle_steps_done_;
   }
 }
 
 template <int dim>
-Real MpsFluidScheme<dim>::step(scheme::Context<dim>& ctx) {
-  return advance(ctx, false);
+Real MpsFluidScheme<dim>::stable_time_step(const scheme::Context<dim>& ctx) const {
+  return fluid::stable_time_step<dim>(ctx.particles, params_, ctx.l0, max_wall_speed<dim>(motions_));
 }
 
 template <int dim>
-Real MpsFluidScheme<dim>::advance(scheme::Context<dim>& ctx, bool settling) {
-  const Real dt = time_step<dim>(ctx.particles, params_, ctx.l0, ctx.time, settling ? 0 : max_wall_speed<dim>(motions_));
-  const std::string when = settling ? fmt::format("settle step {} (before t = 0)", settle_steps_done_ + 1)
-                                    : fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
+void MpsFluidScheme<dim>::step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) {
+  const std::string when = fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
+  pressure_phase(ctx, dt, when, false);
+  exchange.reached(scheme::ExchangePoint::pressure_solved, ctx, dt);
+  correction_phase(ctx, dt, when, false);
+}
 
-  auto t0 = Clock::now();
-  if (!settling) move_walls<dim>(ctx.particles, motions_, ctx.time + dt);
-  // (simulation.outside_domain = "remove_fluid": what left the domain last step goes here, at
-  // the start of the step, where no particle index is held.)
-  fluid_removed_ += static_cast<double>(remove_fluid_outside_domain<dim>(ctx));
-  if (fluid_removed_ > params_.max_fluid_removed * static_cast<double>(fluid_initial_))
-    throw NumericalError(fmt::format(
-        "{}: {} of the {} fluid particles have left the domain and been removed, more than "
-        "simulation.max_fluid_removed = {:g} of them: the flow has most likely blown up (try a smaller "
-        "time_step; raise max_fluid_removed if the splash is real)",
-        when, fluid_removed_, fluid_initial_, params_.max_fluid_removed));
-  if (params_.reorder_interval > 0 && ctx.step % params_.reorder_interval == 0) restore_spatial_order<dim>(ctx);
-  ctx.update_neighbors();
-  seconds_neighbors_ += seconds_since(t0);
-
-  t0 = Clock::now();
-  predict<dim>(ctx, params_, dt);
-  collisions_ += static_cast<double>(collide<dim>(ctx, params_, dt));
-  seconds_explicit_ += seconds_since(t0);
-
-  t0 = Clock::now();
-  ctx.update_neighbors();
-  seconds_neighbors_ += seconds_since(t0);
-
-  t0 = Clock::now();
-  update_number_density<dim>(ctx, params_);
-  seconds_density_ += seconds_since(t0);
-
-  t0 = Clock::now();
-  source_b_.resize(static_cast<std::size_t>(ctx.particles.local_count()));
-  source_->compute(ctx, params_, dt, source_b_);
-  assemble_pressure_system<dim>(ctx, params_, dt, source_b_, system_);
-  seconds_assembly_ += seconds_since(t0);
-
-  t0 = Clock::now();
+template <int dim>
+void MpsFluidScheme<dim>::pressure_phase(scheme::Context<dim>& ctx, Real dt, const std::string& when, bool settling) {
+  {
+    ScopedTimer timer(seconds_neighbors_);
+    if (!settling) move_walls<dim>(ctx.particles, motions_, ctx.time + dt);
+    // (simulation.outside_domain = "remove_fluid": what left the domain last step goes here, at
+    // the start of the step, where no particle index is held.)
+    fluid_removed_ += static_cast<double>(remove_fluid_outside_domain<dim>(ctx));
+    if (fluid_removed_ > params_.max_fluid_removed * static_cast<double>(fluid_initial_))
+      throw NumericalError(fmt::format(
+          "{}: {} of the {} fluid particles have left the domain and been removed, more than "
+          "simulation.max_fluid_removed = {:g} of them: the flow has most likely blown up (try a smaller "
+          "time_step; raise max_fluid_removed if the splash is real)",
+          when, fluid_removed_, fluid_initial_, params_.max_fluid_removed));
+    if (params_.reorder_interval > 0 && ctx.step % params_.reorder_interval == 0) restore_spatial_order<dim>(ctx);
+    ctx.update_neighbors();
+    mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
+  }
+  {
+    ScopedTimer timer(seconds_explicit_);
+    predict<dim>(ctx, params_, dt);
+    collisions_ += static_cast<double>(collide<dim>(ctx, params_, dt));
+  }
+  {
+    ScopedTimer timer(seconds_neighbors_);
+    ctx.update_neighbors();
+    mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
+  }
+  {
+    ScopedTimer timer(seconds_density_);
+    update_number_density<dim>(ctx, params_);
+  }
+  {
+    ScopedTimer timer(seconds_assembly_);
+    source_b_.resize(static_cast<std::size_t>(ctx.particles.local_count()));
+    source_->compute(ctx, params_, dt, source_b_);
+    assemble_pressure_system<dim>(ctx, params_, dt, source_b_, system_);
+  }
+  const Stopwatch solve;
   last_solve_ = solve_pressure<dim>(ctx, params_, system_, *solver_, when);
-  const double solve_total = seconds_since(t0);
+  const double solve_total = solve.seconds();
   seconds_setup_ += std::min(last_solve_.setup_seconds, solve_total);
   seconds_solve_ += std::max(0.0, solve_total - last_solve_.setup_seconds);
+}
 
-  t0 = Clock::now();
-  correct<dim>(ctx, params_, dt);
-  const Index stabilized = stabilize_pairs<dim>(ctx, params_, dt);
-  if (!settling) stabilized_pairs_ += static_cast<double>(stabilized);
-  if (params_.shifting > 0) shift_particles<dim>(ctx, params_);
-  check_fluid_finite<dim>(ctx, ctx.step + 1, ctx.time + dt);
-  if (settling) {
-    auto& u = ctx.particles.template get<field::Velocity>();
-    const auto& kind = ctx.particles.template get<field::ParticleKind>();
-    parallel_for(ctx.particles.local_count(), [&](Index i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (kind[k] == Kind::fluid) u[k].setZero();
-    });
+template <int dim>
+void MpsFluidScheme<dim>::correction_phase(scheme::Context<dim>& ctx, Real dt, const std::string& when, bool settling) {
+  {
+    ScopedTimer timer(seconds_correction_);
+    correct<dim>(ctx, params_, dt);
+    const Index stabilized = stabilize_pairs<dim>(ctx, params_, dt);
+    if (!settling) stabilized_pairs_ += static_cast<double>(stabilized);
+    if (params_.shifting > 0) shift_particles<dim>(ctx, params_);
+    check_fluid_finite<dim>(ctx, when);
+    if (settling) {
+      auto& u = ctx.particles.template get<field::Velocity>();
+      const auto& kind = ctx.particles.template get<field::ParticleKind>();
+      parallel_for(ctx.particles.local_count(), [&](Index i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (kind[k] == Kind::fluid) u[k].setZero();
+      });
+    }
   }
-  seconds_correction_ += seconds_since(t0);
-  if (settling) return dt;
-
+  if (settling) return;
   ++steps_;
   iterations_sum_ += last_solve_.iterations;
   iterations_max_ = std::max(iterations_max_, last_solve_.iterations);
@@ -179,7 +190,6 @@ Real MpsFluidScheme<dim>::advance(scheme::Context<dim>& ctx, bool settling) {
   unknowns_max_ = std::max<double>(unknowns_max_, static_cast<double>(system_.particle_of.size()));
   dt_min_ = steps_ == 1 ? dt : std::min<double>(dt_min_, dt);
   dt_max_ = std::max<double>(dt_max_, dt);
-  return dt;
 }
 
 template <int dim>

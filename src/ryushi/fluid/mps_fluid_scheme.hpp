@@ -1,23 +1,26 @@
 #pragma once
 // Solver "mps_fluid": the semi-implicit MPS step for incompressible flow with a free surface
-// (Koshizuka & Oka 1996; method.md section 1, references.md 11). One step:
-//   1. dt from the Courant and viscous limits, or fixed (time_step.hpp);
+// (Koshizuka & Oka 1996; method.md section 1, references.md 11). One step of length dt (the
+// run's: the Courant and viscous limits of stable_time_step(), or fixed; time_step.hpp):
+//   1. moving walls placed at t + dt, fluid outside the domain removed (outside_domain.hpp);
 //   2. every MpsFluidParams::reorder_interval steps the particles are put back in the spatial
-//      order of the neighbour search (ParticleStore::permute); neighbours at x^k; viscosity +
+//      order of the neighbour search (Context::reorder); neighbours at x^k; viscosity +
 //      gravity explicit, prediction u*, x* (explicit_step.hpp);
 //   3. collision model (collision.hpp);
 //   4. neighbours at x*, number density n*_i (8), free surface n*_i < beta n0 (or by neighbour count);
 //   5. pressure source (pressure_source.hpp: "number_density" or "mixed") and the pressure
 //      Poisson equation over fluid + wall particles, solved by the linear-solver interface
 //      (pressure_poisson.hpp; cg_auto by default: Jacobi-CG or BoomerAMG-CG per step);
+//      then the exchange point pressure_solved (scheme/exchange.hpp): a coupling reads the
+//      pressure on a solid's surface here (steps 1-5 are pressure_phase(), 6-7 correction_phase());
 //   6. minimum-form pressure gradient, velocity and position correction (pressure_gradient.hpp);
 //      the dynamic stabilization where MpsFluidParams::dynamic_stabilization > 0
 //      (dynamic_stabilization.hpp; [mps_fluid] dynamic_stabilization, off by default);
 //      then particle shifting where MpsFluidParams::shifting > 0 (shifting.hpp; off, no case key);
 //   7. check: a NaN/infinity is a NumericalError naming the step, the particle and its id.
-// Moving walls ([boundary.*] type "motion", wall_motion.hpp): before step 2 the wall and dummy
+// Moving walls ([boundary.*] type "motion", wall_motion.hpp): in step 1 the wall and dummy
 // particles of each motion are put at x0 + d(t + dt) e with velocity d'(t + dt) e, and the
-// largest wall speed enters the Courant limit of step 1. Other walls stay fixed.
+// largest wall speed enters the Courant limit. Other walls stay fixed.
 // Settled start (MpsFluidParams::settle_steps = N > 0, [mps_fluid] settle_steps): initialize()
 // runs N full steps 1-7 (gravity included) before t = 0, the walls fixed, the fluid velocities
 // set to zero after each, ctx.time and ctx.step not advanced, not counted in statistics()
@@ -54,16 +57,20 @@ class MpsFluidScheme final : public scheme::TimeScheme<dim> {
   explicit MpsFluidScheme(MpsFluidParams<dim> params, std::vector<WallMotion<dim>> motions = {});
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return true; }
-  Real step(scheme::Context<dim>& ctx) override;
+  Real stable_time_step(const scheme::Context<dim>& ctx) const override;
+  void step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) override;
   std::map<std::string, double> statistics() const override;
+
+  /// Steps 1-5 (up to the pressure solve) and 6-7 (correction and checks) of a step of length
+  /// dt; `when` names the step in errors; `settling`: walls fixed, fluid velocities zeroed
+  /// after, no statistics.
+  void pressure_phase(scheme::Context<dim>& ctx, Real dt, const std::string& when, bool settling);
+  void correction_phase(scheme::Context<dim>& ctx, Real dt, const std::string& when, bool settling);
 
   /// The report of the last pressure solve.
   const linsolve::SolveReport& last_solve() const { return last_solve_; }
 
  private:
-  /// Steps 1-7; `settling`: walls fixed, fluid velocities zeroed after, no statistics.
-  Real advance(scheme::Context<dim>& ctx, bool settling);
-
   MpsFluidParams<dim> params_;
   std::unique_ptr<PressureSource<dim>> source_;
   std::unique_ptr<linsolve::LinearSolver> solver_;

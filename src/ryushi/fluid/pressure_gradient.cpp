@@ -5,20 +5,21 @@
 #include <algorithm>
 
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/operators/pair_loop.hpp"
 
 namespace ryushi::fluid {
 
 template <int dim>
 Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i, Real pi) {
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(ctx.particles);
   const auto& p = ctx.particles.template get<field::Pressure>();
   Vec<dim> g = Vec<dim>::Zero();
   Eigen::Matrix<Real, dim, dim> moment = Eigen::Matrix<Real, dim, dim>::Zero();
   operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
                                                const auto l = static_cast<std::size_t>(j);
-                                               if (!has_pressure(kind[l])) return;
+                                               if (!carrier[l]) return;
                                                g += (p[l] - pi) * (w / r2) * dx;
                                                moment += (w / r2) * dx * dx.transpose();
                                              });
@@ -48,6 +49,7 @@ struct PressureSums {
 template <int dim>
 PressureSums<dim> pressure_sums_at(const scheme::Context<dim>& ctx, Index i) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(ctx.particles);
   const auto& p = ctx.particles.template get<field::Pressure>();
   PressureSums<dim> s;
   s.p_min = p[static_cast<std::size_t>(i)];
@@ -55,11 +57,11 @@ PressureSums<dim> pressure_sums_at(const scheme::Context<dim>& ctx, Index i) {
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
                                                const auto l = static_cast<std::size_t>(j);
                                                const Vec<dim> f = (w / r2) * dx;
-                                               if (has_pressure(kind[l])) {
+                                               if (carrier[l]) {
                                                  s.weighted += p[l] * f;
                                                  s.moment += f;
                                                  s.p_min = std::min(s.p_min, p[l]);
-                                               } else if (kind[l] == Kind::dummy) {
+                                               } else if (kind[l] != Kind::fluid) {
                                                  s.dummy_moment += f;
                                                }
                                              });
@@ -84,11 +86,11 @@ Vec<dim> symmetric_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i
 
 template <int dim>
 MomentMatrix<dim> moment_matrix_at(const scheme::Context<dim>& ctx, Index i) {
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(ctx.particles);
   MomentMatrix<dim> m = MomentMatrix<dim>::Zero();
   operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
-                                               if (has_pressure(kind[static_cast<std::size_t>(j)]))
+                                               if (carrier[static_cast<std::size_t>(j)])
                                                  m += (w / r2) * dx * dx.transpose();
                                              });
   return m;

@@ -6,6 +6,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/kernels/weight.hpp"
 
 namespace ryushi::fluid {
@@ -14,13 +15,13 @@ namespace {
 /// f(j, w_ij) for each neighbour j with a pressure and w_ij > 0 at the Laplacian radius.
 template <int dim, class F>
 void for_each_pressure_neighbor(const scheme::Context<dim>& ctx, Index i, F&& f) {
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(ctx.particles);
   const auto& x = ctx.particles.template get<field::Position>();
   const Real re = ctx.laplacian.re;
   const auto k = static_cast<std::size_t>(i);
   for (const Index j : ctx.neighbors.of(i)) {
     const auto l = static_cast<std::size_t>(j);
-    if (!has_pressure(kind[l])) continue;
+    if (!carrier[l]) continue;
     const Real w = kernels::weight((x[l] - x[k]).norm(), re);
     if (w > 0) f(j, w);
   }
@@ -30,13 +31,13 @@ void for_each_pressure_neighbor(const scheme::Context<dim>& ctx, Index i, F&& f)
 /// computing w (the connectivity of the pressure unknowns).
 template <int dim, class F>
 void for_each_pressure_link(const scheme::Context<dim>& ctx, Index i, F&& f) {
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(ctx.particles);
   const auto& x = ctx.particles.template get<field::Position>();
   const Real re2 = ctx.laplacian.re * ctx.laplacian.re;
   const auto k = static_cast<std::size_t>(i);
   for (const Index j : ctx.neighbors.of(i)) {
     const auto l = static_cast<std::size_t>(j);
-    if (!has_pressure(kind[l])) continue;
+    if (!carrier[l]) continue;
     const Real r2 = (x[l] - x[k]).squaredNorm();
     if (r2 < re2 && r2 > 0) f(j);
   }
@@ -49,6 +50,7 @@ template <int dim>
 void classify(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, PressureSystem& sys) {
   const Index n = ctx.particles.local_count();
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& carrier = pressure_carriers(ctx.particles);
   const auto& nd = ctx.particles.template get<field::NumberDensity>();
   const Real threshold = params.beta * ctx.number_density.lattice.n0;
   const bool by_count = params.surface_neighbor_beta > 0;
@@ -60,7 +62,7 @@ void classify(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     const bool surface = nd[k] < threshold || (flagged && kind[k] == Kind::fluid && (*flagged)[k] != 0);
-    sys.role[k] = !has_pressure(kind[k]) ? PressureRole::none
+    sys.role[k] = !carrier[k]               ? PressureRole::none
                   : surface              ? PressureRole::surface
                                          : PressureRole::unknown;
   });

@@ -8,6 +8,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/operators/pair_loop.hpp"
 
 namespace ryushi::fluid {
@@ -25,11 +26,11 @@ class NumberDensitySource final : public PressureSource<dim> {
   std::string name() const override { return "number_density"; }
   void compute(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                std::span<Real> b) const override {
-    const auto& kind = ctx.particles.template get<field::ParticleKind>();
+    const auto& carrier = pressure_carriers(ctx.particles);
     const Real scale = params.source_relaxation * params.density / (dt * dt);
     parallel_for(ctx.particles.local_count(), [&](Index i) {
       const auto k = static_cast<std::size_t>(i);
-      b[k] = has_pressure(kind[k]) ? scale * density_deviation(ctx, i) : 0;
+      b[k] = carrier[k] ? scale * density_deviation(ctx, i) : 0;
     });
   }
 };
@@ -41,7 +42,7 @@ class MixedSource final : public PressureSource<dim> {
   void compute(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                std::span<Real> b) const override {
     const auto& store = ctx.particles;
-    const auto& kind = store.template get<field::ParticleKind>();
+    const auto& carrier = pressure_carriers(store);
     const auto& u = store.template get<field::Velocity>();
     const auto x = ctx.positions();
     const Real re = ctx.gradient.re;
@@ -50,7 +51,7 @@ class MixedSource final : public PressureSource<dim> {
     const Real gamma = relaxation_per_step(params, dt);
     parallel_for(store.local_count(), [&](Index i) {
       const auto k = static_cast<std::size_t>(i);
-      if (!has_pressure(kind[k])) {
+      if (!carrier[k]) {
         b[k] = 0;
         return;
       }
@@ -58,7 +59,7 @@ class MixedSource final : public PressureSource<dim> {
       operators::for_each_weighted_neighbor<dim>(i, x, ctx.neighbors.of(i), re,
                                                  [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
                                                    const auto l = static_cast<std::size_t>(j);
-                                                   if (has_pressure(kind[l])) div += (u[l] - u[k]).dot(dx) * (w / r2);
+                                                   if (carrier[l]) div += (u[l] - u[k]).dot(dx) * (w / r2);
                                                  });
       b[k] = -rho / dt * div_scale * div + gamma * rho / (dt * dt) * density_deviation(ctx, i);
     });

@@ -8,6 +8,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/scheme/time_step.hpp"
 
 namespace ryushi::fluid {
 
@@ -22,28 +23,30 @@ Real max_fluid_speed(const ParticleStore<dim>& particles) {
 }
 
 template <int dim>
+Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0,
+                      Real wall_speed) {
+  Real dt = std::numeric_limits<Real>::infinity();
+  const Real speed = std::max({max_fluid_speed(particles), wall_speed, std::sqrt(params.gravity.norm() * l0)});
+  if (speed > 0) dt = params.courant * l0 / speed;
+  if (params.viscosity > 0) dt = std::min(dt, params.diffusion_number * l0 * l0 / params.viscosity);
+  return dt;
+}
+
+template <int dim>
 Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time,
                Real wall_speed) {
-  Real dt = params.fixed_time_step;
-  if (!(dt > 0)) {
-    dt = std::numeric_limits<Real>::infinity();
-    const Real speed = std::max({max_fluid_speed(particles), wall_speed, std::sqrt(params.gravity.norm() * l0)});
-    if (speed > 0) dt = params.courant * l0 / speed;
-    if (params.viscosity > 0) dt = std::min(dt, params.diffusion_number * l0 * l0 / params.viscosity);
-    if (!std::isfinite(dt))
-      throw DomainError(fmt::format("solver 'mps_fluid': no time-step limit applies at t = {} s (fluid at rest, "
-                                    "no gravity, no viscosity): set simulation.time_step", time));
-  }
-  // Land on end_time without a sliver of a last step (the source scales with 1/dt^2). A
-  // remainder within round-off of dt (time summed over many fixed steps) is one step, not two
-  // halves: a halved step kicks water at rest (validation/hydrostatic/README.md).
-  const Real remaining = params.end_time - time;
-  if (remaining > 0 && remaining < 2 * dt) dt = remaining <= dt * (1 + 1e-9) ? remaining : remaining / 2;
-  return dt;
+  const Real limit = params.fixed_time_step > 0 ? params.fixed_time_step
+                                                : stable_time_step<dim>(particles, params, l0, wall_speed);
+  if (!std::isfinite(limit))
+    throw DomainError(fmt::format("solver 'mps_fluid': no time-step limit applies at t = {} s (fluid at rest, "
+                                  "no gravity, no viscosity): set simulation.time_step", time));
+  return scheme::next_time_step(limit, params.fixed_time_step, time, params.end_time);
 }
 
 template Real max_fluid_speed<2>(const ParticleStore<2>&);
 template Real max_fluid_speed<3>(const ParticleStore<3>&);
+template Real stable_time_step<2>(const ParticleStore<2>&, const MpsFluidParams<2>&, Real, Real);
+template Real stable_time_step<3>(const ParticleStore<3>&, const MpsFluidParams<3>&, Real, Real);
 template Real time_step<2>(const ParticleStore<2>&, const MpsFluidParams<2>&, Real, Real, Real);
 template Real time_step<3>(const ParticleStore<3>&, const MpsFluidParams<3>&, Real, Real, Real);
 

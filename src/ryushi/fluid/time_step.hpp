@@ -1,17 +1,17 @@
 #pragma once
-// Time step of the semi-implicit MPS fluid: simulation.time_step if given, else
+// Time-step limit of the semi-implicit MPS fluid:
 //
-//   dt = min( C l0 / max(u_max, u_wall, sqrt(|g| l0)),   D l0^2 / nu )
+//   dt <= min( C l0 / max(u_max, u_wall, sqrt(|g| l0)),   D l0^2 / nu )
 //
 // with the Courant number C (`courant`, default 0.2), the diffusion number D
 // (`diffusion_number`, default 0.2) of the explicit viscosity, u_max the largest fluid
 // speed and u_wall the largest speed of the moving walls (wall_motion.hpp: a bound over the
 // whole motion, A omega for the periodic laws, so a wall never crosses more than C l0 a step).
 // The floor sqrt(|g| l0) on the speed bounds the first steps from rest (a particle falling
-// from rest for C sqrt(l0/|g|) covers C^2 l0 / 2). Either way the step is shortened
-// to land on end_time.
-#include "ryushi/scheme/context.hpp"
+// from rest for C sqrt(l0/|g|) covers C^2 l0 / 2). The run takes simulation.time_step instead
+// when it is given, and lands on end_time (scheme/time_step.hpp).
 #include "ryushi/fluid/fluid_params.hpp"
+#include "ryushi/scheme/context.hpp"
 
 namespace ryushi::fluid {
 
@@ -19,9 +19,13 @@ namespace ryushi::fluid {
 template <int dim>
 Real max_fluid_speed(const ParticleStore<dim>& particles);
 
-/// The next time step at time `time`; `wall_speed` = u_wall (0 without moving walls).
-/// DomainError if no limit applies (no velocity scale, no gravity, no viscosity) and no fixed
-/// step is given.
+/// The limit above; +infinity when none applies (no velocity scale, no gravity, no viscosity).
+template <int dim>
+Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0,
+                      Real wall_speed = 0);
+
+/// The step the fluid takes alone at `time`: scheme::next_time_step of the limit, the fixed
+/// step and end_time of params. DomainError if no limit applies and no fixed step is given.
 template <int dim>
 Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time,
                Real wall_speed = 0);

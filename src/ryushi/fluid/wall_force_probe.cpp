@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "ryushi/operators/pair_loop.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
+#include "ryushi/fluid/pressure_force.hpp"
 
 namespace ryushi::fluid {
 
@@ -34,11 +35,13 @@ Vec<dim> WallForceProbe<dim>::force(const scheme::Context<dim>& ctx) {
   const auto& p = s.template get<field::Pressure>();
   x_.clear();
   p_.clear();
-  for (Index i : region_.select(s))
-    if (kind[static_cast<std::size_t>(i)] == Kind::wall) {
-      x_.push_back(x[static_cast<std::size_t>(i)]);
-      p_.push_back(p[static_cast<std::size_t>(i)]);
+  for (Index i : region_.select(s)) {
+    const auto k = static_cast<std::size_t>(i);
+    if (kind[k] != Kind::fluid && carries_pressure(s, k)) {
+      x_.push_back(x[k]);
+      p_.push_back(p[k]);
     }
+  }
   const auto walls = static_cast<Index>(x_.size());
   for (Index i = 0; i < s.local_count(); ++i)
     if (kind[static_cast<std::size_t>(i)] == Kind::fluid) {
@@ -52,14 +55,11 @@ Vec<dim> WallForceProbe<dim>::force(const scheme::Context<dim>& ctx) {
     search_.emplace(ctx.search.box(), re, neighbors::OutsidePolicy::exclude);
   search_->build(std::span<const Vec<dim>>(x_.data(), x_.size()), walls, pairs_);
   const std::span<const Vec<dim>> xs(x_.data(), x_.size());
-  for (Index j = 0; j < walls; ++j) {
-    const Real pj = p_[static_cast<std::size_t>(j)];
-    operators::for_each_weighted_neighbor<dim>(
-        j, xs, pairs_.of(j), re, [&](Index i, const Vec<dim>& dx, Real r2, Real w) {
-          if (i >= walls) total -= (p_[static_cast<std::size_t>(i)] + pj) * (w / r2) * dx;  // dx = x_i - x_j
-        });
-  }
-  return (std::pow(ctx.l0, dim) * Real(dim) / ctx.gradient.lattice.n0) * total;
+  const std::span<const Real> ps(p_.data(), p_.size());
+  const Real scale = pressure_force_scale<dim>(ctx.l0, ctx.gradient.lattice.n0);
+  for (Index j = 0; j < walls; ++j)
+    total += fluid_pressure_force_on<dim>(j, xs, ps, pairs_.of(j), re, scale, [&](Index i) { return i >= walls; });
+  return total;
 }
 
 scheme::ProbeInfo wall_force_probe_info() { return scheme::probe_info<WallForceProbe>({"wall_force", {}}); }

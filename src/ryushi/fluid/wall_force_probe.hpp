@@ -1,21 +1,10 @@
 #pragma once
-// scheme::Probe "wall_force": the total pressure force of the fluid on the region's wall particles
-// (columns fx, fy[, fz]; N in 3D, N/m per unit thickness in 2D):
-//
-//   F = sum_{j wall in region} sum_{i fluid, r_ij < re} V0 d/n0 (P_i + P_j) (x_j - x_i)/r_ij^2 w(r_ij),
-//   V0 = l0^d,  re, n0 = re_gradient and its lattice n0,  w of equation (7).
-//
-// This is the MPS pressure gradient in its symmetric (momentum-conserving) pair form
-// (method.md section 1; the pair term of <grad P>_i with P_j - P_i replaced by P_j + P_i, which
-// is the same gradient at a particle with a full neighbourhood, since sum_j (x_j - x_i)/r^2 w
-// = 0 there): the force of fluid i on wall j is minus the pair's share of -V0 <grad P>_i, and
-// fluid-fluid pairs cancel exactly, so F summed over every wall is the pressure force on the
-// fluid, reversed. Its y-component over a flat wall is exactly P A for a uniform P, and
-// exactly the integral of P along the wall face (half a spacing outside the first fluid row)
-// for a P linear across it (a hydrostatic tank: the weight of the water above the floor), as
-// long as the wall layers reach re deep. (The solver's minimum form, P_j - min P, has pair
-// terms that do not cancel between fluid particles: their wall share is not a force on the
-// wall.) Dummy particles carry no pressure and are not counted.
+// Probe "wall_force": the total pressure force of the fluid on the region's boundary particles
+// (those that carry a pressure and are not fluid: wall particles, a solid's wet face; columns
+// fx, fy[, fz]; N in 3D, N/m per unit thickness in 2D): the sum of F_j of pressure_force.hpp.
+// (The solver's minimum form, P_j - min P, has pair terms that do not cancel between fluid
+// particles: their wall share is not a force on the wall.) Dummy particles carry no pressure
+// and are not counted.
 #include <optional>
 #include <string>
 #include <vector>

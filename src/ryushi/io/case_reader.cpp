@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -179,6 +180,43 @@ ProbeSpec read_probe(const std::string& name, TableReader& t, const CaseSpec& sp
   return p;
 }
 
+/// With several solvers: the coupling registered for exactly that set (the solvers put in its
+/// order), and its section; a coupling section without several solvers is an error.
+void read_coupling(TableReader& top, CaseSpec& spec, const CaseSchema& schema, const TomlContext& context) {
+  auto& solvers = spec.simulation.solvers;
+  const CouplingSchema* found = nullptr;
+  if (solvers.size() > 1) {
+    std::vector<std::string> wanted = solvers;
+    std::sort(wanted.begin(), wanted.end());
+    std::vector<std::string> known;
+    for (const auto& c : schema.couplings) {
+      std::vector<std::string> joins = c.solvers;
+      std::sort(joins.begin(), joins.end());
+      if (joins == wanted) found = &c;
+      known.push_back(fmt::format("{} ({})", c.name, join(c.solvers, " + ")));
+    }
+    if (!found)
+      top.required_table("simulation").fail(
+          "solver", fmt::format("no coupling joins the solvers {} (couplings: {})", join(solvers, " + "),
+                                known.empty() ? std::string("none") : join(known)));
+    solvers = found->solvers;
+    spec.coupling = found->name;
+  }
+  for (const auto& c : schema.couplings) {
+    if (c.section.empty()) continue;
+    std::optional<TableReader> t = top.optional_table(c.section);
+    if (t && found != &c)
+      throw InputError(fmt::format("{}: [{}] holds the settings of the coupling '{}' of {}, which this case does not "
+                                   "run (simulation.solver is '{}')", t->ref().where(), c.section, c.name,
+                                   join(c.solvers, " + "), spec.solver_label()));
+    if (found != &c) continue;
+    toml::table empty;
+    TableReader section = t ? *t : TableReader(empty, c.section, context, top.line());
+    spec.coupling_settings = c.read(section, spec);
+    section.finish();
+  }
+}
+
 /// The settings of every solver the case runs, from its section (an empty table when absent);
 /// a section of a solver the case does not run is an error.
 void read_solver_sections(TableReader& top, CaseSpec& spec, const CaseSchema& schema, const TomlContext& context) {
@@ -224,6 +262,8 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   for (const char* name : {"simulation", "mps", "output", "materials", "bodies", "boundary", "probes"}) top.node(name);
   for (const auto& solver : schema.solvers)
     if (!solver.section.empty()) top.node(solver.section);
+  for (const auto& coupling : schema.couplings)
+    if (!coupling.section.empty()) top.node(coupling.section);
   top.finish();
   const std::filesystem::path file(source_name);
   const std::string base_dir = file.parent_path().string();
@@ -237,6 +277,7 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   const int d = spec.simulation.dimension;
   if (auto t = top.optional_table("mps")) spec.mps = read_mps(*t);
   if (auto t = top.optional_table("output")) spec.output = read_output(*t);
+  read_coupling(top, spec, schema, context);
   read_solver_sections(top, spec, schema, context);
   if (auto t = top.optional_table("materials"))
     for (auto& [name, m] : t->sub_tables()) {

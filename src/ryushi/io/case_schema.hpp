@@ -49,8 +49,19 @@ struct SolverSchema {
   std::vector<TypeSchema> boundaries;
 };
 
+/// A coupling of several solvers in one run, as the case reader sees it: the solvers it joins
+/// (a case whose simulation.solver lists exactly these runs with it; they step in this
+/// order) and its section of settings.
+struct CouplingSchema {
+  std::string name;
+  std::vector<std::string> solvers;
+  std::string section;
+  std::function<std::any(TableReader&, const CaseSpec&)> read;
+};
+
 struct CaseSchema {
   std::vector<SolverSchema> solvers;
+  std::vector<CouplingSchema> couplings;
   std::vector<TypeSchema> boundaries;  ///< boundary types that act with any solver
   std::vector<TypeSchema> probes;
   const SolverSchema* find_solver(const std::string& name) const;

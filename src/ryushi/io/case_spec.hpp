@@ -133,7 +133,8 @@ struct MpsSpec {
 struct SimulationSpec {
   std::string name;
   int dimension = 2;
-  /// The solvers the run advances, in order (registered in case/scheme_registry.cpp); "none":
+  /// The solvers the run advances, in the order they step (registered in
+  /// case/scheme_registry.cpp; several: in the order of the coupling that joins them); "none":
   /// generate and write the particles only.
   std::vector<std::string> solvers = {"none"};
   Real particle_spacing = 0;     ///< l0, m (required)
@@ -161,6 +162,9 @@ struct CaseSpec {
   /// Per solver of simulation.solvers: its settings as its reader returned them (the
   /// solver's own type; io/case_schema.hpp).
   std::map<std::string, std::any> solver_settings;
+  /// With several solvers: the coupling that joins them (io/case_schema.hpp) and its settings.
+  std::string coupling;
+  std::any coupling_settings;
 
   /// The settings of solver `name` (its reader's type T); T{}, every default, when the case
   /// does not run it.

@@ -17,12 +17,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
 
+#include "ryushi/core/timer.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
 
@@ -58,7 +58,7 @@ class DirectSolver final : public LinearSolver {
   }
 
   void set_operator(const SparseMatrix& A) override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     has_operator_ = false;
     check_operator(A, params_.system_name, name_);
     // Row equilibration S A, s_i = 1 / max_j |a_ij|: the solution is unchanged and the pivots
@@ -85,11 +85,11 @@ class DirectSolver final : public LinearSolver {
                       params_.system_name, name_, A.rows(), format_sci(pivot_ratio_), format_sci(threshold)));
     a_ = &A;
     has_operator_ = true;
-    setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    setup_seconds_ = t0.seconds();
   }
 
   SolveReport solve(const Vector& b, Vector& x) override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     check_rhs(b, static_cast<Index>(a_col_.rows()), has_operator_, params_.system_name, name_);
     SolveReport report;
     report.solver = name_;
@@ -125,7 +125,7 @@ class DirectSolver final : public LinearSolver {
           "after the LU solve, condition number at least {}",
           params_.system_name, name_, a_col_.rows(), format_sci(report.residual), format_sci(kappa_bound)));
     report.converged = report.residual <= params_.tolerance;
-    report.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.solve_seconds = t0.seconds();
     return report;
   }
 

@@ -1,3 +1,4 @@
+#include "ryushi/core/timer.hpp"
 #include "ryushi/linsolve/hypre_amg.hpp"
 
 #include <fmt/format.h>
@@ -6,7 +7,6 @@
 
 #ifdef RYUSHI_HAVE_HYPRE
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -97,7 +97,7 @@ class HypreAmgSolver final : public LinearSolver {
   void update_operator(const SparseMatrix& A) override { build(A, A, true); }
 
   SolveReport solve(const Vector& b, Vector& x) override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     SolveReport report = start_iterative_solve(a_, b, x, params_, name_, setup_seconds_);
     hypre_detail::copy_to(b, b_);
     int remaining = params_.max_iterations;
@@ -124,7 +124,7 @@ class HypreAmgSolver final : public LinearSolver {
       if (spent == 0) break;
     }
     report.converged = report.residual <= params_.tolerance;
-    report.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.solve_seconds = t0.seconds();
     if (first_iterations_ < 0) first_iterations_ = report.iterations;
     last_iterations_ = report.iterations;
     return report;
@@ -135,7 +135,7 @@ class HypreAmgSolver final : public LinearSolver {
   /// hierarchy is built from P (P = A but for set_operator(A, P)).
   void build(const SparseMatrix& A, const SparseMatrix& P, bool may_reuse) {
     HypreRuntime::ensure();  // once per program (MPI_Init: about 0.5 s), not timed
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     a_ = nullptr;
     check_operator(A, params_.system_name, name_);
     if (&P != &A) check_preconditioner_matrix(A, P, params_.system_name, name_);
@@ -177,7 +177,7 @@ class HypreAmgSolver final : public LinearSolver {
                                     params_.system_name, name_, n, err));
     }
     a_ = &A;
-    setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    setup_seconds_ = t0.seconds();
   }
 
   /// Whether the hierarchy of an older matrix may precondition the next one: reuse is on, the

@@ -15,13 +15,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <string>
 #include <utility>
 
+#include "ryushi/core/timer.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
 
@@ -58,7 +58,7 @@ class IterativeSolver final : public LinearSolver {
   }
 
   void set_operator(const SparseMatrix& A) override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     a_ = nullptr;
     check_operator(A, params_.system_name, name_);
     if (check_) check_(A, params_);
@@ -72,11 +72,11 @@ class IterativeSolver final : public LinearSolver {
                       "may be singular or, for cg_ic, not positive definite",
                       params_.system_name, name_, A.rows()));
     a_ = &A;
-    setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    setup_seconds_ = t0.seconds();
   }
 
   SolveReport solve(const Vector& b, Vector& x) override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     SolveReport report = start_iterative_solve(a_, b, x, params_, name_, setup_seconds_);
     int remaining = params_.max_iterations;
     int restarts = 0;
@@ -98,7 +98,7 @@ class IterativeSolver final : public LinearSolver {
       if (check_every_ > 0 ? (spent < budget && !progress) : (++restarts >= 5 || !progress)) break;
     }
     report.converged = report.residual <= params_.tolerance;
-    report.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.solve_seconds = t0.seconds();
     return report;
   }
 

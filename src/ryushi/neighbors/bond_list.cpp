@@ -83,19 +83,31 @@ void BondList<dim>::permute(std::span<const Index> order) {
   if (static_cast<Index>(order.size()) != n)
     throw DomainError(
         fmt::format("bond list: permutation of {} particles for a list of {}", order.size(), n));
-  const std::vector<Index> new_index = inverse_permutation(order);
-  for (auto& p : ends_) {
-    p = {new_index[static_cast<std::size_t>(p[0])], new_index[static_cast<std::size_t>(p[1])]};
+  reorder(order);
+}
+
+template <int dim>
+void BondList<dim>::reorder(std::span<const Index> order) {
+  const std::vector<Index> new_index = new_indices(order, particle_count());
+  const auto n = static_cast<Index>(order.size());
+  std::vector<Pair> renamed(ends_.size());  // the list is left as it was if this throws
+  for (std::size_t b = 0; b < ends_.size(); ++b) {
+    const Pair& old = ends_[b];
+    Pair p = {new_index[static_cast<std::size_t>(old[0])], new_index[static_cast<std::size_t>(old[1])]};
+    if (p[0] < 0 || p[1] < 0)
+      throw DomainError(fmt::format("bond list: particle {} is dropped but has the bond {}-{}",
+                                    p[0] < 0 ? old[0] : old[1], old[0], old[1]));
     if (p[0] > p[1]) std::swap(p[0], p[1]);
+    renamed[b] = p;
   }
   // Renumber the bonds in the new (i, j) order; every bond field follows its bond.
   std::vector<Index> bond_order(ends_.size());
   std::iota(bond_order.begin(), bond_order.end(), Index{0});
   std::sort(bond_order.begin(), bond_order.end(), [&](Index a, Index b) {
-    return ends_[static_cast<std::size_t>(a)] < ends_[static_cast<std::size_t>(b)];
+    return renamed[static_cast<std::size_t>(a)] < renamed[static_cast<std::size_t>(b)];
   });
   std::vector<Pair> sorted(ends_.size());
-  for (std::size_t b = 0; b < ends_.size(); ++b) sorted[b] = ends_[static_cast<std::size_t>(bond_order[b])];
+  for (std::size_t b = 0; b < ends_.size(); ++b) sorted[b] = renamed[static_cast<std::size_t>(bond_order[b])];
   ends_.swap(sorted);
   for (auto& f : fields_) f->gather(bond_order);
   build_rows(n);

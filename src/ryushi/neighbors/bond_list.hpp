@@ -11,8 +11,9 @@
 // Per-bond state lives in typed fields (bond_fields.hpp), one std::vector per field, like the
 // fields of a ParticleStore: ReferenceLength and Broken always, others added by the stages
 // that need them. A broken bond stays in the list, flagged. After the particles are reordered
-// with ParticleStore::permute(order), call permute(order) with the same order: the bonds are
-// renumbered in the new (i, j) order and every bond field moves with its bond.
+// with ParticleStore::permute(order) (or Context::reorder), call permute(order) (reorder(order))
+// with the same order: the bonds are renumbered in the new (i, j) order and every bond field
+// moves with its bond.
 #include <array>
 #include <memory>
 #include <span>
@@ -104,6 +105,10 @@ class BondList {
 
   /// Follow ParticleStore::permute(order): new particle k is old particle order[k].
   void permute(std::span<const Index> order);
+  /// Follow scheme::Context::reorder(order): as permute, and an order shorter than the
+  /// particle count drops the particles it omits, which must have no bond (DomainError naming
+  /// one otherwise).
+  void reorder(std::span<const Index> order);
 
  private:
   void build_rows(Index particles);

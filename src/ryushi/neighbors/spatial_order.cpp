@@ -24,6 +24,17 @@ std::vector<Index> spatial_order(std::span<const Vec<dim>> x, const CellGrid<dim
   return order;
 }
 
+std::vector<Index> new_indices(std::span<const Index> order, Index old_count) {
+  std::vector<Index> index(static_cast<std::size_t>(old_count), -1);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Index p = order[k];
+    if (p < 0 || p >= old_count || index[static_cast<std::size_t>(p)] >= 0)
+      throw DomainError(fmt::format("reordering: entry {} ({}) is out of [0, {}) or given twice", k, p, old_count));
+    index[static_cast<std::size_t>(p)] = static_cast<Index>(k);
+  }
+  return index;
+}
+
 std::vector<Index> inverse_permutation(std::span<const Index> order) {
   const std::size_t n = order.size();
   std::vector<Index> inverse(n, -1);

@@ -32,6 +32,11 @@ std::vector<Index> spatial_order(std::span<const Vec<dim>> x, const DomainBox<di
 /// is not a permutation of [0, order.size()).
 std::vector<Index> inverse_permutation(std::span<const Index> order);
 
+/// The same for an order that may also drop particles (ParticleStore::compact): the new index
+/// of each of the old_count old particles, -1 for the dropped. Throws DomainError for an entry
+/// out of [0, old_count) or given twice.
+std::vector<Index> new_indices(std::span<const Index> order, Index old_count);
+
 extern template std::vector<Index> spatial_order<2>(std::span<const Vec<2>>, const CellGrid<2>&);
 extern template std::vector<Index> spatial_order<3>(std::span<const Vec<3>>, const CellGrid<3>&);
 

@@ -10,6 +10,7 @@
 
 #include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_spec.hpp"
+#include "ryushi/scheme/exchange.hpp"
 #include "ryushi/scheme/probe.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
 
@@ -31,6 +32,25 @@ SchemeInfo scheme_info(io::SolverSchema schema, std::string summary) {
   return {std::move(schema), std::move(summary),
           [](const io::CaseSpec& spec) -> std::unique_ptr<TimeScheme<2>> { return std::make_unique<S<2>>(spec); },
           [](const io::CaseSpec& spec) -> std::unique_ptr<TimeScheme<3>> { return std::make_unique<S<3>>(spec); }};
+}
+
+template <int dim>
+using CouplingFactory = std::function<std::unique_ptr<Coupling<dim>>(const io::CaseSpec&)>;
+
+/// A coupling of several solvers (exchange.hpp), registered in case/scheme_registry.cpp.
+struct CouplingInfo {
+  io::CouplingSchema schema;  ///< name, the solvers it joins in stepping order, section, reader
+  std::string summary;
+  CouplingFactory<2> make_2d;
+  CouplingFactory<3> make_3d;
+};
+
+/// make_2d / make_3d for a coupling template C<dim> constructed from the case.
+template <template <int> class C>
+CouplingInfo coupling_info(io::CouplingSchema schema, std::string summary) {
+  return {std::move(schema), std::move(summary),
+          [](const io::CaseSpec& spec) -> std::unique_ptr<Coupling<2>> { return std::make_unique<C<2>>(spec); },
+          [](const io::CaseSpec& spec) -> std::unique_ptr<Coupling<3>> { return std::make_unique<C<3>>(spec); }};
 }
 
 template <int dim>

@@ -1,11 +1,19 @@
 #pragma once
-// TimeScheme<dim>: what a solver does to the run's Context: set up once, then (if transient)
-// one step at a time. A scheme reads as a short list of stage calls. Schemes are registered
-// with their case section in case/scheme_registry.cpp (scheme_info.hpp).
+// TimeScheme<dim>: what a solver does to the run's Context: set up once, then one step at a
+// time. A scheme reads as a short list of stage calls. Schemes are registered with their case
+// section in case/scheme_registry.cpp (scheme_info.hpp).
+//
+// The run (case/particle_run.cpp) decides each step's length (scheme/time_step.hpp: the fixed
+// step, or the smallest stable_time_step of its transient schemes), then steps every scheme in
+// the order of simulation.solver; a scheme hands data to the others only through the exchange
+// points it reaches (exchange.hpp). A run whose schemes are all static (transient() false) has
+// no steps: they solve in initialize().
+#include <limits>
 #include <map>
 #include <string>
 
 #include "ryushi/scheme/context.hpp"
+#include "ryushi/scheme/exchange.hpp"
 
 namespace ryushi::scheme {
 
@@ -17,10 +25,36 @@ class TimeScheme {
   virtual void initialize(Context<dim>& ctx) = 0;
   /// False for schemes without a time march (a static solve, particle generation only).
   virtual bool transient() const = 0;
-  /// Advance one step; returns the time step taken (s).
-  virtual Real step(Context<dim>& ctx) = 0;
+  /// The largest step this scheme's stability allows from the current state, s (+infinity:
+  /// no limit, the default).
+  virtual Real stable_time_step(const Context<dim>&) const { return std::numeric_limits<Real>::infinity(); }
+  /// One step from ctx.time to ctx.time + dt (a static scheme in a transient run: a new solve
+  /// under the loads now), calling `exchange` at the scheme's exchange points.
+  virtual void step(Context<dim>& ctx, Real dt, Exchange<dim>& exchange) = 0;
   /// Solver statistics for the run summary (iterations, residuals, ...).
   virtual std::map<std::string, double> statistics() const { return {}; }
 };
 
 }  // namespace ryushi::scheme
+
+namespace ryushi::scheme {
+
+/// One step of `s` alone (no other scheme, nothing to exchange), as a run of it would take:
+/// dt = next_time_step(its stable step, fixed_step, ctx.time, end_time), the step, then the
+/// clock (ctx.time, ctx.step). Returns dt. For tests and benchmarks that drive one scheme.
+template <int dim>
+Real step_alone(TimeScheme<dim>& s, Context<dim>& ctx, Real fixed_step, Real end_time);
+
+}  // namespace ryushi::scheme
+
+#include "ryushi/scheme/time_step.hpp"
+
+template <int dim>
+ryushi::Real ryushi::scheme::step_alone(TimeScheme<dim>& s, Context<dim>& ctx, Real fixed_step, Real end_time) {
+  const Real dt = next_time_step(s.stable_time_step(ctx), fixed_step, ctx.time, end_time);
+  NoExchange<dim> none;
+  s.step(ctx, dt, none);
+  ctx.time += dt;
+  ++ctx.step;
+  return dt;
+}

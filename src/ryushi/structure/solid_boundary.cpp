@@ -22,12 +22,14 @@ std::vector<io::TypeSchema> solid_boundary_schemas() {
   // shared by prescribed displacements and tractions.
   auto with_function_keys = [](std::vector<io::KeySchema> keys) {
     const std::vector<io::KeySchema> function_keys = {
-        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch"}, "constant"},
+        {"function", V::string, dims::none, false, {"constant", "timoshenko", "kirsch", "hydrostatic"}, "constant"},
         {"load", V::number, io::force_per_length, false, {}, ""},
         {"length", V::number, dims::length, false, {}, ""},
         {"depth", V::number, dims::length, false, {}, ""},
         {"stress", V::number, dims::pressure, false, {}, ""},
-        {"radius", V::number, dims::length, false, {}, ""}};
+        {"radius", V::number, dims::length, false, {}, ""},
+        {"density", V::number, dims::density, false, {}, ""},
+        {"level", V::number, dims::length, false, {}, ""}};
     keys.insert(keys.end(), function_keys.begin(), function_keys.end());
     return keys;
   };
@@ -86,7 +88,15 @@ struct ExactField {
 
 std::optional<ExactField> exact_field(const io::BoundarySpec& b, const ElasticConstants& c, int dim) {
   const std::string f = option(b, "function", "constant");
+  for (const char* k : {"density", "level"})
+    if (b.values.count(k) && f != "hydrostatic") throw InputError(fmt::format("{}: a key of function 'hydrostatic'", where(b, k)));
   if (f == "constant") return std::nullopt;
+  if (f == "hydrostatic") {
+    if (b.type != "traction") throw InputError(fmt::format("{}: 'hydrostatic' is a traction", where(b, "function")));
+    for (const char* k : {"load", "length", "depth", "stress", "radius"})
+      if (b.values.count(k)) throw InputError(fmt::format("{}: not a key of function 'hydrostatic'", where(b, k)));
+    return std::nullopt;  // a pressure, not an elasticity solution: add_traction reads it
+  }
   for (const char* k : {"value"})
     if (b.values.count(k)) throw InputError(fmt::format("{}: not allowed with function '{}'", where(b, k), f));
   if (dim != 2) throw InputError(fmt::format("{}: function '{}' is a 2D solution", where(b, "function"), f));
@@ -156,11 +166,25 @@ std::function<Vec<dim>(const Vec<dim>&)> face_normal(const io::BoundarySpec& b) 
 /// traction_load.hpp; curved faces: t(x_i) times the particle's face share l0^(dim-1)).
 template <int dim>
 void add_traction(const io::BoundarySpec& b, const std::vector<Index>& sel, std::span<const Vec<dim>> x,
-                  const std::optional<ExactField>& exact, Real l0, SolidLoads<dim>& loads) {
+                  const std::optional<ExactField>& exact, const Vec<dim>& gravity, Real l0, SolidLoads<dim>& loads) {
   const auto normal_at = face_normal<dim>(b);
   const Vec<dim> value = vector<dim>(b, "value");
   const Real pressure = b.values.count("pressure") ? b.values.at("pressure").at(0) : 0;
   TractionField<dim> t = [=](const Vec<dim>& p) { return Vec<dim>(value - pressure * normal_at(p)); };
+  if (option(b, "function", "constant") == "hydrostatic") {
+    // The pressure of a liquid at rest of `density` whose surface is at height `level` (along
+    // -gravity): p = density |g| max(0, level - x . up).
+    const Real density = number(b, "density"), level = number(b, "level");
+    if (!(density > 0)) throw InputError(fmt::format("{}: must be > 0", where(b, "density")));
+    if (!(gravity.norm() > 0))
+      throw InputError(fmt::format("{}: function 'hydrostatic' needs simulation.gravity", where(b, "function")));
+    const Vec<dim> up = -gravity.normalized();
+    const Real g = gravity.norm();
+    t = [=](const Vec<dim>& p) {
+      const Real depth = std::max<Real>(0, level - p.dot(up));
+      return Vec<dim>(value - (pressure + density * g * depth) * normal_at(p));
+    };
+  }
   if constexpr (dim == 2)
     if (exact)
       t = [=, stress = exact->stress](const Vec<2>& p) {
@@ -296,7 +320,7 @@ SolidLoads<dim> build_solid_loads(const io::CaseSpec& spec, const ParticleStore<
     } else {
       if (b.options.count("components") && option(b, "components", "all") != "all")
         throw InputError(fmt::format("{}: a key of type 'displacement'", where(b, "components")));
-      add_traction<dim>(b, sel, std::span<const Vec<dim>>(x.data(), static_cast<std::size_t>(n)), exact, l0, loads);
+      add_traction<dim>(b, sel, std::span<const Vec<dim>>(x.data(), static_cast<std::size_t>(n)), exact, g, l0, loads);
     }
   }
   for (Index i = 0; i < n; ++i) {

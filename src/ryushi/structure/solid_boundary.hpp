@@ -18,6 +18,8 @@
 //
 // Function keys: timoshenko: load P (N/m), length L, depth D (m); E, nu and plane from the
 // material of the region's body. kirsch: stress (Pa), radius (m). Both are 2D only.
+// hydrostatic (traction only, 2D and 3D): density (kg/m^3), level (m): the pressure of a liquid
+// at rest whose surface is at height `level` along -gravity, p = density |g| max(0, level - h).
 #include <map>
 #include <string>
 #include <vector>

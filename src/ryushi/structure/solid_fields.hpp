@@ -25,6 +25,8 @@ struct StressYZ : ScalarField<Real> { static constexpr std::string_view label = 
 struct StressXZ : ScalarField<Real> { static constexpr std::string_view label = "stress_xz"; };
 /// sqrt(((s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2)/2), Pa.
 struct VonMises : ScalarField<Real> { static constexpr std::string_view label = "von_mises"; };
+/// The position the solid's bonds and system were built at (its reference configuration), m.
+struct ReferencePosition : VectorField { static constexpr std::string_view label = "reference_position"; };
 /// x + u, m.
 struct DeformedPosition : VectorField { static constexpr std::string_view label = "deformed_position"; };
 

@@ -58,13 +58,13 @@ Real von_mises(const Tensor<3>& s) {
 }
 
 template <int dim>
-void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
+void recover_stress(ParticleStore<dim>& store, std::span<const Vec<dim>> x, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,
                     std::span<const Real> radius, std::span<const SymmetryPlane> symmetry) {
   using namespace structure::field;
-  const auto& xs = store.template get<ryushi::field::Position>();
   const auto& us = store.template get<ryushi::field::Displacement>();
-  std::span<const Vec<dim>> x(xs.data(), xs.size()), u(us.data(), us.size());
+  const auto& position = store.template get<ryushi::field::Position>();
+  std::span<const Vec<dim>> u(us.data(), us.size());
   auto& exx = store.template add<StrainXX>();
   auto& eyy = store.template add<StrainYY>();
   auto& exy = store.template add<StrainXY>();
@@ -84,7 +84,7 @@ void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& b
   auto& deformed = store.template add<DeformedPosition>();
   parallel_for(store.local_count(), [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
-    deformed[k] = x[k];
+    deformed[k] = position[k];
     const ElasticConstants* c = material[k];
     if (!c) return;
     deformed[k] = x[k] + u[k];
@@ -109,10 +109,10 @@ template Tensor<3> displacement_gradient<3>(Index, std::span<const Vec<3>>, std:
                                             std::span<const SymmetryPlane>);
 template Tensor<3> hooke_stress<2>(const Tensor<2>&, const ElasticConstants&);
 template Tensor<3> hooke_stress<3>(const Tensor<3>&, const ElasticConstants&);
-template void recover_stress<2>(ParticleStore<2>&, const neighbors::BondList<2>&,
+template void recover_stress<2>(ParticleStore<2>&, std::span<const Vec<2>>, const neighbors::BondList<2>&,
                                 const std::vector<const ElasticConstants*>&, Real, std::span<const Real>,
                                 std::span<const SymmetryPlane>);
-template void recover_stress<3>(ParticleStore<3>&, const neighbors::BondList<3>&,
+template void recover_stress<3>(ParticleStore<3>&, std::span<const Vec<3>>, const neighbors::BondList<3>&,
                                 const std::vector<const ElasticConstants*>&, Real, std::span<const Real>,
                                 std::span<const SymmetryPlane>);
 

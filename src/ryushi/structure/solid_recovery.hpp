@@ -40,9 +40,10 @@ Real von_mises(const Tensor<3>& stress);
 
 /// Writes the Strain*, Stress* (2D: xx, yy, xy and stress_zz; 3D: all six), VonMises and
 /// DeformedPosition fields (structure/solid_fields.hpp) of the particles with material[i]
-/// non-null, from the Displacement field; others get zero (deformed position = position).
+/// non-null, from the Displacement field and the reference positions x (those the bonds were
+/// made at); others get zero (deformed position = their position).
 template <int dim>
-void recover_stress(ParticleStore<dim>& store, const neighbors::BondList<dim>& bonds,
+void recover_stress(ParticleStore<dim>& store, std::span<const Vec<dim>> x, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,
                     std::span<const Real> radius = {}, std::span<const SymmetryPlane> symmetry = {});
 

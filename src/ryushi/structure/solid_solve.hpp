@@ -20,7 +20,10 @@
 // as `springs_from` does this: the springs system is assembled and eliminated here, and its
 // un-eliminated matrix and recovery freed before the solve (K_springs itself lives until the
 // solve ends: one more matrix of K's size, about +1/3 of the peak memory of an AMG solve).
+#include <memory>
+
 #include "ryushi/linsolve/linear_solver.hpp"
+#include "ryushi/structure/solid_elimination.hpp"
 #include "ryushi/structure/solid_system.hpp"
 
 namespace ryushi::structure {
@@ -54,9 +57,34 @@ enum class AmgPreconditioner { automatic, springs, operator_matrix };
 bool use_springs_preconditioner(int dim, Real re_over_l0, SurfaceTreatment surface, AmgPreconditioner choice,
                                 const linsolve::SolverParams& params);
 
-/// Solve sys (assembled from `springs_from` if that is given, see the file comment: then the
-/// AMG hierarchy is built from the springs system of springs_from; the backend must accept a
-/// preconditioner matrix, SolverError otherwise).
+/// The set-up solve of one system, for as many right-hand sides as its loads take: the
+/// elimination, the springs preconditioner and the factorisation (or AMG hierarchy) are done
+/// once, in the constructor; solve() is one back-substitution (or one Krylov solve, warm-started
+/// from the last solution). `sys` is referenced: it must outlive the solver, unchanged.
+template <int dim>
+class SolidSolver {
+ public:
+  /// `springs_from`: the input sys was assembled from, when the AMG hierarchy is to be built
+  /// from its springs system (the backend must accept a preconditioner matrix, SolverError
+  /// otherwise).
+  SolidSolver(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate,
+              const SolidSystemInput<dim>* springs_from = nullptr);
+  /// Solve for the right-hand side sys.rhs + extra (the layout of sys.rhs; only the u rows of
+  /// extra may be non-zero: external_load_rhs; empty = none). SolverError if it does not converge.
+  SolidSolveResult solve(const DenseVector& extra = {});
+
+ private:
+  const SolidSystem& sys_;
+  linsolve::SolverParams params_;
+  bool eliminate_;
+  std::unique_ptr<linsolve::LinearSolver> solver_;
+  EliminatedSolidSystem eliminated_;
+  SparseMatrix preconditioner_;
+  SolidSolveResult setup_;   ///< the set-up's times and sizes
+  DenseVector last_;         ///< the last solution of the system solved (warm start)
+};
+
+/// One solve of sys (SolidSolver(sys, params, eliminate, springs_from).solve()).
 template <int dim>
 SolidSolveResult solve_solid_system(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate,
                                     const SolidSystemInput<dim>* springs_from = nullptr);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <limits>
 
@@ -189,7 +191,17 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
                                     i, at, dim));
   }
   sys.row_kind.resize(static_cast<std::size_t>(blocks));
-  for (Index k = 0; k < blocks; ++k) sys.row_kind[static_cast<std::size_t>(k)] = local[static_cast<std::size_t>(k)].row;
+  sys.load_scale.resize(static_cast<std::size_t>(blocks));
+  sys.prescribed.resize(static_cast<std::size_t>(blocks));
+  for (Index k = 0; k < blocks; ++k) {
+    const auto& lr = local[static_cast<std::size_t>(k)];
+    const auto ii = static_cast<std::size_t>(sys.particle_of[static_cast<std::size_t>(k)]);
+    sys.row_kind[static_cast<std::size_t>(k)] = lr.row;
+    // What the rows below multiply a traction (traction rows) or a force per volume by.
+    sys.load_scale[static_cast<std::size_t>(k)] =
+        lr.row == SolidRow::traction ? lr.re / (2 * in.mu[ii]) : lr.re * lr.re / (2 * in.mu[ii]);
+    sys.prescribed[static_cast<std::size_t>(k)] = in.fixed.empty() ? 0 : in.fixed[ii];
+  }
 
   // Each particle writes only its own rows (and rhs entries), straight into CSR
   // (linsolve/row_assembly.hpp): deterministic for any thread count.
@@ -359,6 +371,34 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
 }
 
 template <int dim>
+DenseVector external_load_rhs(const SolidSystem& sys, std::span<const Vec<dim>> force, std::span<const Real> spacing,
+                              Real l0, Vec<dim>* applied, Vec<dim>* on_supports) {
+  using B = SolidBlock<dim>;
+  DenseVector extra = DenseVector::Zero(static_cast<Eigen::Index>(sys.particle_of.size()) * B::size);
+  Vec<dim> total = Vec<dim>::Zero(), held = Vec<dim>::Zero();
+  for (std::size_t k = 0; k < sys.particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(sys.particle_of[k]);
+    const Vec<dim>& f = force[i];
+    if (f.isZero(0)) continue;
+    const Real h = spacing.empty() ? l0 : spacing[i];
+    // A traction row takes the force over the particle's face, a momentum row over its volume.
+    const Real measure = std::pow(h, sys.row_kind[k] == SolidRow::traction ? dim - 1 : dim);
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) {
+      if (sys.prescribed[k] & (1u << a)) {
+        held[a] += f[a];
+        continue;
+      }
+      extra[o + B::u(a)] = sys.load_scale[k] * f[a] / measure;
+      total[a] += f[a];
+    }
+  }
+  if (applied) *applied = total;
+  if (on_supports) *on_supports = held;
+  return extra;
+}
+
+template <int dim>
 SolidSystemInput<dim> homogeneous_solid_input(std::span<const Vec<dim>> x, const neighbors::BondList<dim>& bonds,
                                               Real mu, Real lambda, Real re, Real n0) {
   const std::size_t n = x.size();
@@ -381,6 +421,10 @@ template SolidSystemInput<2> homogeneous_solid_input<2>(std::span<const Vec<2>>,
 template SolidSystemInput<3> homogeneous_solid_input<3>(std::span<const Vec<3>>, const neighbors::BondList<3>&, Real,
                                                         Real, Real, Real);
 template SolidSystem assemble_solid_system<2>(const SolidSystemInput<2>&);
+template DenseVector external_load_rhs<2>(const SolidSystem&, std::span<const Vec<2>>, std::span<const Real>, Real,
+                                          Vec<2>*, Vec<2>*);
+template DenseVector external_load_rhs<3>(const SolidSystem&, std::span<const Vec<3>>, std::span<const Real>, Real,
+                                          Vec<3>*, Vec<3>*);
 template SolidSystem assemble_solid_system<3>(const SolidSystemInput<3>&);
 
 }  // namespace ryushi::structure

@@ -140,8 +140,12 @@ enum class SolidRow : std::uint8_t { pair, fit, traction };
 struct SolidSystem {
   SparseMatrix matrix;
   DenseVector rhs;
-  std::vector<Index> particle_of;  ///< block number -> particle
+  std::vector<Index> particle_of;  ///< block number -> particle (follows the particles' reordering)
   std::vector<SolidRow> row_kind;  ///< per block
+  /// Per block: the factor its momentum rows take a force per volume by, or its traction rows
+  /// a traction by (external_load_rhs), and its prescribed components (bit a).
+  std::vector<Real> load_scale;
+  std::vector<std::uint8_t> prescribed;
 };
 
 /// Block numbers for the particles with in_system[i] true, in index order (-1 for the others).
@@ -160,6 +164,15 @@ SolidSystemInput<dim> homogeneous_solid_input(std::span<const Vec<dim>> x, const
 /// that has no bond.
 template <int dim>
 SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in);
+
+/// The right-hand side, in the layout of sys.rhs, that adds the external force F_i (N, per unit
+/// thickness in 2D) of each particle i of the system: F_i / h_i^dim on a momentum row, F_i /
+/// h_i^(dim-1) (a traction over the particle's face) on a traction row, h_i = spacing[i] (l0
+/// when empty). A prescribed component takes nothing (its support carries it). `applied` gets
+/// the sum of F over the free components, `on_supports` over the prescribed ones.
+template <int dim>
+DenseVector external_load_rhs(const SolidSystem& sys, std::span<const Vec<dim>> force, std::span<const Real> spacing,
+                              Real l0, Vec<dim>* applied = nullptr, Vec<dim>* on_supports = nullptr);
 
 /// The system vector of the fields u, R, D of the particles (R: Real in 2D, Vec<3> in 3D).
 template <int dim, class RotationT>

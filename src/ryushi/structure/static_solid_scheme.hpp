@@ -12,13 +12,18 @@
 //   4. recovery of strain, stress, von Mises stress and deformed positions (solid_recovery.hpp).
 // statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual,
 // preconditioner_seconds and preconditioner_non_zeros (the springs system; 0 without it).
+#include <memory>
+
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/io/enum_names.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
 #include "ryushi/scheme/scheme_info.hpp"
+#include "ryushi/neighbors/bond_list.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
 #include "ryushi/structure/solid_solve.hpp"
+#include "ryushi/structure/solid_materials.hpp"
 #include "ryushi/structure/solid_system.hpp"
+#include "ryushi/structure/symmetry_planes.hpp"
 
 namespace ryushi::structure {
 
@@ -45,15 +50,34 @@ StaticSolidSettings read_static_solid_settings(io::TableReader& t);
 template <int dim>
 class StaticSolidScheme final : public scheme::TimeScheme<dim> {
  public:
-  explicit StaticSolidScheme(const io::CaseSpec& spec) : spec_(spec), settings_(spec.settings<StaticSolidSettings>("static_solid")) {}
+  explicit StaticSolidScheme(const io::CaseSpec& spec);
+  /// Stages 1-4 and the first solve (5-6).
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
-  Real step(scheme::Context<dim>&) override { return 0; }
+  /// In a run with a transient scheme: a new solve under the loads now (the boundaries' and
+  /// field::ExternalForce), then the exchange point structure_solved.
+  void step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) override;
   std::map<std::string, double> statistics() const override { return stats_; }
 
  private:
+  /// 5. the solve with the external forces; 6. u, R, D and the recovered fields.
+  void solve(scheme::Context<dim>& ctx);
+  /// The positions the bonds and system were built at: field::ReferencePosition where
+  /// something moves the solid's particles (a two-way coupling keeps it), else the positions.
+  std::span<const Vec<dim>> reference_positions(const scheme::Context<dim>& ctx) const;
+
   io::CaseSpec spec_;
   StaticSolidSettings settings_;
+  SolidMaterials materials_;
+  Real re_ = 0;                       ///< bond radius, m
+  neighbors::BondList<dim> bonds_;    ///< follows the particles (Context::on_reorder)
+  Index bonds_particle_count_ = 0;    ///< particles the bond list and system_.particle_of index
+  std::vector<SymmetryPlane> symmetry_;
+  SolidSystem system_;                ///< assembled once; its particle_of follows the particles
+  std::unique_ptr<SolidSolver<dim>> solver_;  ///< set up once (factorisation, hierarchy)
+  std::string system_name_;
+  long solves_ = 0;
+  double solve_seconds_ = 0;
   std::map<std::string, double> stats_;
 };
 

@@ -88,6 +88,24 @@ TEST(Registry, EverySolverProvidesWhatTheRunNeeds) {
   }
 }
 
+TEST(Registry, EveryCouplingJoinsRegisteredSolversAndDocumentsItsSection) {
+  const std::string all = docs();
+  io::CaseSpec spec;
+  for (const auto& c : builtin_registry().couplings) {
+    EXPECT_GE(c.schema.solvers.size(), 2u) << c.schema.name;
+    for (const auto& solver : c.schema.solvers) EXPECT_TRUE(builtin_registry().find_scheme(solver)) << solver;
+    EXPECT_TRUE(c.make_2d && c.make_3d) << c.schema.name;
+    const std::string section = docs_section(all, "`[" + c.schema.section + "]`");
+    EXPECT_NE(section.find("`" + c.schema.name + "`"), std::string::npos) << c.schema.name;
+    toml::table empty;
+    const io::TomlContext context{"docs.toml", {}};
+    io::TableReader t(empty, c.schema.section, context, 1);
+    EXPECT_TRUE(c.schema.read(t, spec).has_value());
+    for (const auto& key : t.asked_keys())
+      EXPECT_FALSE(docs_row(section, key).empty()) << "[" << c.schema.section << "] " << key << " is not documented";
+  }
+}
+
 TEST(Registry, EveryProbeTypeIsDocumentedWithItsKeys) {
   const std::string probes = docs_section(docs(), "`[probes.NAME]`");
   std::set<std::string> types;

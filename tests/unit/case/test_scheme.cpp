@@ -39,13 +39,12 @@ void DriftScheme<dim>::initialize(scheme::Context<dim>& ctx) {
 }
 
 template <int dim>
-Real DriftScheme<dim>::step(scheme::Context<dim>& ctx) {
+void DriftScheme<dim>::step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>&) {
   auto& x = ctx.particles.template get<field::Position>();
   const auto& anchored = ctx.particles.template get<Anchored>();
   parallel_for(ctx.particles.local_count(), [&](Index i) {
-    if (!anchored[static_cast<std::size_t>(i)]) x[static_cast<std::size_t>(i)] += dt_ * velocity_;
+    if (!anchored[static_cast<std::size_t>(i)]) x[static_cast<std::size_t>(i)] += dt * velocity_;
   });
-  return dt_;
 }
 
 scheme::SchemeInfo drift_scheme_info() {

@@ -3,8 +3,8 @@
 // Its file pair (this and test_scheme.cpp) holds the scheme, its settings with their defaults,
 // the reader of its [drift] section, a boundary type of its own ("anchor") and its SchemeInfo;
 // the one registry line is `registry.schemes.push_back(drift_scheme_info())`
-// (registry_test.cpp). Each step moves every particle by velocity * time_step, except those an
-// "anchor" boundary selects.
+// (registry_test.cpp). Its time step is at most time_step; each step moves every particle by
+// velocity * dt, except those an "anchor" boundary selects.
 #include <vector>
 
 #include "ryushi/geometry/region.hpp"
@@ -24,7 +24,8 @@ class DriftScheme final : public scheme::TimeScheme<dim> {
   explicit DriftScheme(const io::CaseSpec& spec);
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return true; }
-  Real step(scheme::Context<dim>& ctx) override;
+  Real stable_time_step(const scheme::Context<dim>&) const override { return dt_; }
+  void step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) override;
   std::map<std::string, double> statistics() const override { return {{"anchored", double(anchored_)}}; }
 
  private:

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ryushi/fluid/dynamic_stabilization.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 
 namespace ryushi::fluid {
 namespace {
@@ -21,6 +22,7 @@ scheme::Context<2> few(const std::vector<Vec<2>>& at, const std::vector<Kind>& k
   scheme::Context<2> ctx(std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), l0, radius(2.1), radius(2.1),
                          radius(4.0));
   ctx.update_neighbors();
+  mark_pressure_carriers<2>(ctx, 2.5 * l0);
   return ctx;
 }
 

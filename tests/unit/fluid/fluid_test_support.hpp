@@ -3,6 +3,7 @@
 // below), with its radii and the fluid settings of water.
 #include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 
 namespace ryushi::fluid::test {
 
@@ -25,6 +26,7 @@ inline scheme::Context<2> lattice_context(int nx, int ny, Real l0, int wall_rows
   scheme::Context<2> ctx(std::move(store), neighbors::NeighborSearch<2>(box, 4.0 * l0), l0, radius(2.1), radius(2.1),
                          radius(4.0));
   ctx.update_neighbors();
+  mark_pressure_carriers<2>(ctx, 2.5 * l0);
   return ctx;
 }
 

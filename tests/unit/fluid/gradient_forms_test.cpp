@@ -9,6 +9,7 @@
 #include "ryushi/core/error.hpp"
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/fluid/free_surface.hpp"
+#include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/fluid/pressure_gradient.hpp"
 #include "ryushi/fluid/shifting.hpp"
 #include "ryushi/operators/number_density.hpp"
@@ -49,7 +50,7 @@ TEST(PressureGradient, SymmetricFormSeesNoForceFromAUniformPressureNextToTheWall
   auto ctx = test::lattice_context(12, 8, 0.01, 1, 2);
   auto& p = ctx.particles.get<field::Pressure>();
   const auto& kind = ctx.particles.get<field::ParticleKind>();
-  for (Index k = 0; k < ctx.particles.local_count(); ++k) p[k] = has_pressure(kind[k]) ? 500 : 0;
+  for (Index k = 0; k < ctx.particles.local_count(); ++k) p[k] = carries_pressure(ctx.particles, k) ? 500 : 0;
   const Index bottom = 3 * 12 + 6;  // rows: 2 dummy, 1 wall, then fluid
   ASSERT_EQ(kind[bottom], Kind::fluid);
   EXPECT_LT(symmetric_pressure_gradient_at<2>(ctx, bottom).norm(), 1e-9);

@@ -254,10 +254,7 @@ TEST(MpsFluidScheme, SpatialReorderingMovesEveryFieldWithItsParticle) {
     params.reorder_interval = reorder_interval;
     MpsFluidScheme<2> scheme(params);
     scheme.initialize(ctx);
-    for (int s = 0; s < 20; ++s) {
-      ctx.time += scheme.step(ctx);
-      ++ctx.step;
-    }
+    for (int s = 0; s < 20; ++s) scheme::step_alone<2>(scheme, ctx, params.fixed_time_step, params.end_time);
     return ctx;
   };
   const auto plain = run(0);

@@ -276,7 +276,7 @@ TEST(PressurePoisson, EveryPressureRowKeptGivesTheSamePressure) {
   EXPECT_EQ(fixed.surface_count, reduced.surface_count);
   const auto& kind = ctx.particles.get<field::ParticleKind>();
   std::size_t with_pressure = 0;
-  for (const Kind k : kind) with_pressure += has_pressure(k) ? 1 : 0;
+  for (const Kind k : kind) with_pressure += k == Kind::fluid || k == Kind::wall ? 1 : 0;
   EXPECT_EQ(fixed.particle_of.size(), with_pressure);
   EXPECT_EQ(fixed.particle_of.size(), reduced.particle_of.size() + static_cast<std::size_t>(reduced.surface_count));
   EXPECT_EQ(linsolve::max_asymmetry(fixed.matrix), 0.0);

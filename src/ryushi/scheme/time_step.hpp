@@ -1,0 +1,14 @@
+#pragma once
+// The time step of a run, decided in one place: simulation.time_step when it is given, else
+// the smallest of the limits its transient schemes report (TimeScheme::stable_time_step), and
+// either way shortened to land on end_time without a sliver of a last step.
+#include "ryushi/core/types.hpp"
+
+namespace ryushi::scheme {
+
+/// The step from `time`: `fixed` if > 0, else `limit`; then, when end_time - time < 2 dt, the
+/// remainder in one step (if within round-off of dt) or two halves. Infinite when neither a
+/// fixed step nor a finite limit is given (the caller reports it).
+Real next_time_step(Real limit, Real fixed, Real time, Real end_time);
+
+}  // namespace ryushi::scheme

@@ -1,0 +1,83 @@
+#include "ryushi/structure/solid_materials.hpp"
+
+#include <fmt/format.h>
+
+#include "ryushi/core/error.hpp"
+
+namespace ryushi::structure {
+
+template <int dim>
+SolidMaterials solid_materials(const io::CaseSpec& spec, const std::string& solver) {
+  SolidMaterials m;
+  const std::size_t n = spec.bodies.size();
+  m.constants.assign(n, ElasticConstants{});
+  m.density.assign(n, 0.0);
+  m.solid.assign(n, false);
+  bool any = false;
+  for (std::size_t b = 0; b < n; ++b) {
+    if (spec.bodies[b].kind != Kind::solid) continue;
+    const io::MaterialSpec* mat = spec.find_material(spec.bodies[b].material);
+    if (!mat || mat->model != "elastic")
+      throw InputError(fmt::format("{}: body '{}': solver '{}' needs an elastic material", spec.file,
+                                   spec.bodies[b].name, solver));
+    m.constants[b] = elastic_constants<dim>(*mat);
+    m.density[b] = mat->density;
+    m.solid[b] = true;
+    any = true;
+  }
+  if (!any)
+    throw InputError(fmt::format("{}: key 'simulation.solver': '{}' needs at least one body of kind 'solid'", spec.file,
+                                 solver));
+  return m;
+}
+
+template <int dim>
+std::vector<const ElasticConstants*> SolidMaterials::of_particles(const ParticleStore<dim>& store) const {
+  const auto& kind = store.template get<field::ParticleKind>();
+  const auto& body = store.template get<field::Body>();
+  std::vector<const ElasticConstants*> out(static_cast<std::size_t>(store.local_count()), nullptr);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (kind[k] == Kind::solid && solid[static_cast<std::size_t>(body[k])]) out[k] = &constants[static_cast<std::size_t>(body[k])];
+  return out;
+}
+
+template <int dim>
+std::vector<Real> SolidMaterials::densities(const ParticleStore<dim>& store) const {
+  const auto c = of_particles(store);
+  const auto& body = store.template get<field::Body>();
+  std::vector<Real> out(c.size(), 0.0);
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c[k]) out[k] = density[static_cast<std::size_t>(body[k])];
+  return out;
+}
+
+template <int dim>
+std::vector<bool> SolidMaterials::in_system(const ParticleStore<dim>& store) const {
+  const auto c = of_particles(store);
+  std::vector<bool> out(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) out[k] = c[k] != nullptr;
+  return out;
+}
+
+template <int dim>
+std::set<int> SolidMaterials::bodies_present(const ParticleStore<dim>& store) const {
+  const auto c = of_particles(store);
+  const auto& body = store.template get<field::Body>();
+  std::set<int> out;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c[k]) out.insert(body[k]);
+  return out;
+}
+
+template SolidMaterials solid_materials<2>(const io::CaseSpec&, const std::string&);
+template SolidMaterials solid_materials<3>(const io::CaseSpec&, const std::string&);
+template std::vector<const ElasticConstants*> SolidMaterials::of_particles<2>(const ParticleStore<2>&) const;
+template std::vector<const ElasticConstants*> SolidMaterials::of_particles<3>(const ParticleStore<3>&) const;
+template std::vector<Real> SolidMaterials::densities<2>(const ParticleStore<2>&) const;
+template std::vector<Real> SolidMaterials::densities<3>(const ParticleStore<3>&) const;
+template std::vector<bool> SolidMaterials::in_system<2>(const ParticleStore<2>&) const;
+template std::vector<bool> SolidMaterials::in_system<3>(const ParticleStore<3>&) const;
+template std::set<int> SolidMaterials::bodies_present<2>(const ParticleStore<2>&) const;
+template std::set<int> SolidMaterials::bodies_present<3>(const ParticleStore<3>&) const;
+
+}  // namespace ryushi::structure
