@@ -19,5 +19,9 @@ foreach(dir ${unit_dirs})
   endif()
 endforeach()
 
+# The layers of src/ryushi: no include runs upward (docs/architecture.md).
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py)
+set_tests_properties(layers PROPERTIES LABELS "unit")
+
 # Regression tests: the CLI on every case under cases/, coarse.
 add_subdirectory(regression)

@@ -13,7 +13,7 @@
 // walls do not move. Inactive while every pair is at least d apart (the packing at rest: the
 // hexagonal lattice's spacing is 1.075 l0), so it does not change the linear stability of the
 // rest state; it caps the growth of the rearranging motion once particles come closer than d
-// (validation/hydrostatic/README.md, fifth slice). The pair loop is correct_close_pairs
+// (validation/hydrostatic/README.md). The pair loop is correct_close_pairs
 // (close_pairs.hpp), shared with the collision model.
 #include "ryushi/scheme/context.hpp"
 #include "ryushi/fluid/fluid_params.hpp"

@@ -115,7 +115,7 @@ MpsFluidParams<dim> fluid_params(const io::CaseSpec& spec) {
     p.gravity[a] = spec.simulation.gravity[static_cast<std::size_t>(a)];
   p.beta = spec.mps.surface_threshold;
   p.surface_neighbor_beta = spec.mps.surface_neighbor_threshold;
-  p.remove_fluid_outside_domain = spec.simulation.outside_domain == "remove_fluid";
+  p.remove_fluid_outside_domain = spec.simulation.outside_domain == io::SimulationSpec::OutsideDomain::remove_fluid;
   p.max_fluid_removed = spec.simulation.max_fluid_removed;
   p.fixed_time_step = spec.simulation.time_step;
   p.end_time = spec.simulation.end_time;

@@ -10,17 +10,34 @@
 
 namespace ryushi::fluid {
 
+namespace {
+
+/// The fields every gradient form reads, looked up once per pass (not once per particle).
 template <int dim>
-Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i, Real pi) {
-  const auto& carrier = pressure_carriers(ctx.particles);
-  const auto& p = ctx.particles.template get<field::Pressure>();
+struct PressureFields {
+  explicit PressureFields(const scheme::Context<dim>& c)
+      : ctx(c),
+        kind(c.particles.template get<field::ParticleKind>()),
+        carrier(pressure_carriers(c.particles)),
+        p(c.particles.template get<field::Pressure>()),
+        x(c.positions()) {}
+  const scheme::Context<dim>& ctx;
+  const std::vector<Kind>& kind;
+  const std::vector<std::uint8_t>& carrier;
+  const std::vector<Real>& p;
+  std::span<const Vec<dim>> x;
+};
+
+template <int dim>
+Vec<dim> corrected_gradient(const PressureFields<dim>& f, Index i, Real pi) {
+  const auto& ctx = f.ctx;
   Vec<dim> g = Vec<dim>::Zero();
   Eigen::Matrix<Real, dim, dim> moment = Eigen::Matrix<Real, dim, dim>::Zero();
-  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+  operators::for_each_weighted_neighbor<dim>(i, f.x, ctx.neighbors.of(i), ctx.gradient.re,
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
                                                const auto l = static_cast<std::size_t>(j);
-                                               if (!carrier[l]) return;
-                                               g += (p[l] - pi) * (w / r2) * dx;
+                                               if (!f.carrier[l]) return;
+                                               g += (f.p[l] - pi) * (w / r2) * dx;
                                                moment += (w / r2) * dx * dx.transpose();
                                              });
   // A one-sided or sparse neighbourhood (det of the normalised moment below a tenth of the
@@ -30,14 +47,9 @@ Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i
   return moment.inverse() * g;
 }
 
-template <int dim>
-Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
-  return corrected_pressure_gradient_at<dim>(ctx, i, ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)]);
-}
-
 /// The sums over i's neighbours at re_gradient that both pair forms are made of, in one pass:
-/// f_ij = (x_j - x_i)/r^2 w; over fluid and wall j: sum P_j f_ij, sum f_ij and the smallest P
-/// (with P_i); over dummy j: sum f_ij.
+/// f_ij = (x_j - x_i)/r^2 w; over the carriers j: sum P_j f_ij, sum f_ij and the smallest P
+/// (with P_i); over the other non-fluid j (dummies): sum f_ij.
 template <int dim>
 struct PressureSums {
   Vec<dim> weighted = Vec<dim>::Zero();
@@ -47,61 +59,64 @@ struct PressureSums {
 };
 
 template <int dim>
-PressureSums<dim> pressure_sums_at(const scheme::Context<dim>& ctx, Index i) {
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
-  const auto& carrier = pressure_carriers(ctx.particles);
-  const auto& p = ctx.particles.template get<field::Pressure>();
+PressureSums<dim> pressure_sums(const PressureFields<dim>& f, Index i) {
   PressureSums<dim> s;
-  s.p_min = p[static_cast<std::size_t>(i)];
-  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+  s.p_min = f.p[static_cast<std::size_t>(i)];
+  operators::for_each_weighted_neighbor<dim>(i, f.x, f.ctx.neighbors.of(i), f.ctx.gradient.re,
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
                                                const auto l = static_cast<std::size_t>(j);
-                                               const Vec<dim> f = (w / r2) * dx;
-                                               if (carrier[l]) {
-                                                 s.weighted += p[l] * f;
-                                                 s.moment += f;
-                                                 s.p_min = std::min(s.p_min, p[l]);
-                                               } else if (kind[l] != Kind::fluid) {
-                                                 s.dummy_moment += f;
+                                               const Vec<dim> fij = (w / r2) * dx;
+                                               if (f.carrier[l]) {
+                                                 s.weighted += f.p[l] * fij;
+                                                 s.moment += fij;
+                                                 s.p_min = std::min(s.p_min, f.p[l]);
+                                               } else if (f.kind[l] != Kind::fluid) {
+                                                 s.dummy_moment += fij;
                                                }
                                              });
   return s;
 }
 
 template <int dim>
-Vec<dim> pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
+Vec<dim> minimum_gradient(const PressureFields<dim>& f, Index i) {
   // sum (P_j - P^_i) f_ij = sum P_j f_ij - P^_i sum f_ij (round-off ~1e-16 of sum |P_j f_ij|).
-  const auto s = pressure_sums_at<dim>(ctx, i);
-  return (Real(dim) / ctx.gradient.lattice.n0) * (s.weighted - s.p_min * s.moment);
+  const auto s = pressure_sums<dim>(f, i);
+  return (Real(dim) / f.ctx.gradient.lattice.n0) * (s.weighted - s.p_min * s.moment);
 }
 
 template <int dim>
-Vec<dim> symmetric_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
-  // sum (P_i + P_j) f_ij over fluid and wall j, plus 2 P_i f_ij over dummy j (which take P_i,
-  // so that a particle next to the wall sees the zeroth moment of a full neighbourhood).
-  const auto s = pressure_sums_at<dim>(ctx, i);
-  const Real pi = ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)];
-  return (Real(dim) / ctx.gradient.lattice.n0) * (s.weighted + pi * (s.moment + 2 * s.dummy_moment));
+Vec<dim> symmetric_gradient(const PressureFields<dim>& f, Index i) {
+  // sum (P_i + P_j) f_ij over the carriers j, plus 2 P_i f_ij over dummy j (which take P_i, so
+  // that a particle next to the wall sees the zeroth moment of a full neighbourhood).
+  const auto s = pressure_sums<dim>(f, i);
+  const Real pi = f.p[static_cast<std::size_t>(i)];
+  return (Real(dim) / f.ctx.gradient.lattice.n0) * (s.weighted + pi * (s.moment + 2 * s.dummy_moment));
 }
 
 template <int dim>
-MomentMatrix<dim> moment_matrix_at(const scheme::Context<dim>& ctx, Index i) {
-  const auto& carrier = pressure_carriers(ctx.particles);
+MomentMatrix<dim> moment_matrix(const PressureFields<dim>& f, Index i) {
   MomentMatrix<dim> m = MomentMatrix<dim>::Zero();
-  operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+  operators::for_each_weighted_neighbor<dim>(i, f.x, f.ctx.neighbors.of(i), f.ctx.gradient.re,
                                              [&](Index j, const Vec<dim>& dx, Real r2, Real w) {
-                                               if (carrier[static_cast<std::size_t>(j)])
+                                               if (f.carrier[static_cast<std::size_t>(j)])
                                                  m += (w / r2) * dx * dx.transpose();
                                              });
   return m;
 }
 
+template <int dim>
+Vec<dim> zeroth_moment(const PressureFields<dim>& f, Index i) {
+  const auto s = pressure_sums<dim>(f, i);
+  return s.moment + s.dummy_moment;
+}
+
 /// The mean of own_of(j) over fluid particle i and its fluid neighbours at re_gradient, for
 /// every local particle (T{} for the others); own_of is evaluated once per fluid particle.
 template <int dim, class T, class Own>
-std::vector<T> neighbourhood_means(const scheme::Context<dim>& ctx, const T& zero, Own own_of) {
+std::vector<T> neighbourhood_means(const PressureFields<dim>& f, const T& zero, Own own_of) {
+  const auto& ctx = f.ctx;
   const Index n = ctx.particles.local_count();
-  const auto& kind = ctx.particles.template get<field::ParticleKind>();
+  const auto& kind = f.kind;
   std::vector<T> own(static_cast<std::size_t>(n), zero);
   parallel_for(n, [&](Index i) {
     if (kind[static_cast<std::size_t>(i)] == Kind::fluid) own[static_cast<std::size_t>(i)] = own_of(i);
@@ -112,7 +127,7 @@ std::vector<T> neighbourhood_means(const scheme::Context<dim>& ctx, const T& zer
     if (kind[k] != Kind::fluid) return;
     T sum = own[k];
     int count = 1;
-    operators::for_each_weighted_neighbor<dim>(i, ctx.positions(), ctx.neighbors.of(i), ctx.gradient.re,
+    operators::for_each_weighted_neighbor<dim>(i, f.x, ctx.neighbors.of(i), ctx.gradient.re,
                                                [&](Index j, const Vec<dim>&, Real, Real) {
                                                  const auto l = static_cast<std::size_t>(j);
                                                  if (j < n && kind[l] == Kind::fluid) {
@@ -126,32 +141,70 @@ std::vector<T> neighbourhood_means(const scheme::Context<dim>& ctx, const T& zer
 }
 
 template <int dim>
+std::vector<MomentMatrix<dim>> mean_moments(const PressureFields<dim>& f) {
+  return neighbourhood_means<dim>(f, MomentMatrix<dim>(MomentMatrix<dim>::Zero()),
+                                  [&](Index i) { return moment_matrix<dim>(f, i); });
+}
+
+template <int dim>
+std::vector<Vec<dim>> mean_zeroths(const PressureFields<dim>& f) {
+  return neighbourhood_means<dim>(f, Vec<dim>(Vec<dim>::Zero()), [&](Index i) { return zeroth_moment<dim>(f, i); });
+}
+
+template <int dim>
+Vec<dim> symmetric_corrected_gradient(const PressureFields<dim>& f, Index i, const MomentMatrix<dim>& mean_moment,
+                                      const Vec<dim>& mean_zeroth) {
+  const auto s = pressure_sums<dim>(f, i);
+  const Real pi = f.p[static_cast<std::size_t>(i)];
+  const Real scale = Real(dim) / f.ctx.gradient.lattice.n0;
+  const Vec<dim> difference = s.weighted - pi * s.moment;  // sum (P_j - P_i) f_ij over the carriers j
+  const Vec<dim> linear = (scale * mean_moment).determinant() < Real(0.1) ? Vec<dim>(scale * difference)
+                                                                          : Vec<dim>(mean_moment.inverse() * difference);
+  return linear + scale * 2 * pi * (s.moment + s.dummy_moment - mean_zeroth);
+}
+
+}  // namespace
+
+template <int dim>
+Vec<dim> corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
+  const PressureFields<dim> f(ctx);
+  return corrected_gradient<dim>(f, i, f.p[static_cast<std::size_t>(i)]);
+}
+
+template <int dim>
+Vec<dim> pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
+  return minimum_gradient<dim>(PressureFields<dim>(ctx), i);
+}
+
+template <int dim>
+Vec<dim> symmetric_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i) {
+  return symmetric_gradient<dim>(PressureFields<dim>(ctx), i);
+}
+
+template <int dim>
+MomentMatrix<dim> moment_matrix_at(const scheme::Context<dim>& ctx, Index i) {
+  return moment_matrix<dim>(PressureFields<dim>(ctx), i);
+}
+
+template <int dim>
 std::vector<MomentMatrix<dim>> mean_moment_matrices(const scheme::Context<dim>& ctx) {
-  return neighbourhood_means<dim>(ctx, MomentMatrix<dim>(MomentMatrix<dim>::Zero()),
-                                  [&](Index i) { return moment_matrix_at<dim>(ctx, i); });
+  return mean_moments<dim>(PressureFields<dim>(ctx));
 }
 
 template <int dim>
 Vec<dim> zeroth_moment_at(const scheme::Context<dim>& ctx, Index i) {
-  const auto s = pressure_sums_at<dim>(ctx, i);
-  return s.moment + s.dummy_moment;
+  return zeroth_moment<dim>(PressureFields<dim>(ctx), i);
 }
 
 template <int dim>
 std::vector<Vec<dim>> mean_zeroth_moments(const scheme::Context<dim>& ctx) {
-  return neighbourhood_means<dim>(ctx, Vec<dim>(Vec<dim>::Zero()), [&](Index i) { return zeroth_moment_at<dim>(ctx, i); });
+  return mean_zeroths<dim>(PressureFields<dim>(ctx));
 }
 
 template <int dim>
 Vec<dim> symmetric_corrected_pressure_gradient_at(const scheme::Context<dim>& ctx, Index i,
                                                   const MomentMatrix<dim>& mean_moment, const Vec<dim>& mean_zeroth) {
-  const auto s = pressure_sums_at<dim>(ctx, i);
-  const Real pi = ctx.particles.template get<field::Pressure>()[static_cast<std::size_t>(i)];
-  const Real scale = Real(dim) / ctx.gradient.lattice.n0;
-  const Vec<dim> difference = s.weighted - pi * s.moment;  // sum (P_j - P_i) f_ij, fluid and wall j
-  const Vec<dim> linear = (scale * mean_moment).determinant() < Real(0.1) ? Vec<dim>(scale * difference)
-                                                                          : Vec<dim>(mean_moment.inverse() * difference);
-  return linear + scale * 2 * pi * (s.moment + s.dummy_moment - mean_zeroth);
+  return symmetric_corrected_gradient<dim>(PressureFields<dim>(ctx), i, mean_moment, mean_zeroth);
 }
 
 template <int dim>
@@ -161,32 +214,30 @@ void correct(scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real 
   const auto& kind = store.template get<field::ParticleKind>();
   using F = PressureGradientForm;
   const F form = params.pressure_gradient;
+  const PressureFields<dim> f(ctx);
   const std::uint8_t* surface = form == F::surface_corrected ? store.template add<field::FreeSurface>().data() : nullptr;
   std::vector<Vec<dim>> du(static_cast<std::size_t>(n), Vec<dim>::Zero());
-  const bool mean_moments = form == F::symmetric_corrected || form == F::symmetric_relative;
+  const bool with_means = form == F::symmetric_corrected || form == F::symmetric_relative;
   const std::vector<MomentMatrix<dim>> mean_moment =
-      mean_moments ? mean_moment_matrices<dim>(ctx) : std::vector<MomentMatrix<dim>>{};
+      with_means ? mean_moments<dim>(f) : std::vector<MomentMatrix<dim>>{};
   const std::vector<Vec<dim>> mean_zeroth =
-      form == F::symmetric_relative ? mean_zeroth_moments<dim>(ctx) : std::vector<Vec<dim>>{};
+      form == F::symmetric_relative ? mean_zeroths<dim>(f) : std::vector<Vec<dim>>{};
   parallel_for(n, [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     if (kind[k] != Kind::fluid) return;
-    Vec<dim> g;
+    Vec<dim> g = Vec<dim>::Zero();
     switch (form) {
-      case F::corrected: g = corrected_pressure_gradient_at<dim>(ctx, i); break;
-      case F::symmetric: g = symmetric_pressure_gradient_at<dim>(ctx, i); break;
-      case F::symmetric_corrected: g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k]); break;
-      case F::symmetric_relative:
-        g = symmetric_corrected_pressure_gradient_at<dim>(ctx, i, mean_moment[k], mean_zeroth[k]);
+      case F::corrected: g = corrected_gradient<dim>(f, i, f.p[k]); break;
+      case F::symmetric: g = symmetric_gradient<dim>(f, i); break;
+      case F::symmetric_corrected:
+        g = symmetric_corrected_gradient<dim>(f, i, mean_moment[k], Vec<dim>(Vec<dim>::Zero()));
         break;
-      case F::minimum_corrected:
-        g = corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min);
-        break;
+      case F::symmetric_relative: g = symmetric_corrected_gradient<dim>(f, i, mean_moment[k], mean_zeroth[k]); break;
+      case F::minimum_corrected: g = corrected_gradient<dim>(f, i, pressure_sums<dim>(f, i).p_min); break;
       case F::surface_corrected:
-        g = surface[k] ? corrected_pressure_gradient_at<dim>(ctx, i, pressure_sums_at<dim>(ctx, i).p_min)
-                       : pressure_gradient_at<dim>(ctx, i);
+        g = surface[k] ? corrected_gradient<dim>(f, i, pressure_sums<dim>(f, i).p_min) : minimum_gradient<dim>(f, i);
         break;
-      case F::minimum: g = pressure_gradient_at<dim>(ctx, i); break;
+      case F::minimum: g = minimum_gradient<dim>(f, i); break;
     }
     du[k] = (-dt / params.density) * g;
   });

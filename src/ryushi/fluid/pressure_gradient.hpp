@@ -1,7 +1,10 @@
 #pragma once
 // Pressure gradient and the correction of the fluid particles' velocities and positions
-// (references.md 11.1), in one of these forms (MpsFluidParams::pressure_gradient; the case key takes minimum, symmetric,
-// symmetric_corrected, symmetric_relative; the others are diagnostics):
+// (references.md 11.1), in one of these forms (MpsFluidParams::pressure_gradient; the case key
+// takes minimum, symmetric, symmetric_corrected, symmetric_relative; the others are
+// diagnostics). "fluid, wall" below reads "the particles that carry a pressure"
+// (pressure_carriers.hpp: also a solid's wet face), "dummy" the other particles that are not
+// fluid:
 //
 //   "minimum" (Koshizuka, Nobe & Oka 1998; the default):
 //     <grad P>_i = d/n0 * sum_{j fluid or wall} (P_j - P^_i) (x_j - x_i)/r_ij^2 w(r_ij),
@@ -20,7 +23,7 @@
 //     fluid-fluid pair forces are equal and opposite (momentum conserved); with P clamped
 //     >= 0 every pair is repulsive. Off the lattice the 2 P_i sum pushes a particle toward
 //     the middle of its neighbours: the tangential stiffness the minimum form lacks, which
-//     keeps a hexagonal packing at rest (validation/hydrostatic/README.md, sixth slice).
+//     keeps a hexagonal packing at rest (validation/hydrostatic/README.md).
 //   "symmetric_corrected": the symmetric form with its linear part corrected by the mean moment
 //     matrix of the neighbourhood,
 //     <grad P>_i = Mbar_i^-1 sum_{j fluid, wall} (P_j - P_i) f_ij
@@ -29,27 +32,23 @@
 //     over i and its fluid neighbours at re_gradient (the uncorrected d/n0 where
 //     d/n0 * det(Mbar_i) < 0.1). Why: on a lattice strained by eps the uncorrected sum is
 //     d/n0 M_i grad P with d/n0 M_i = I + c eps (c = (1 - N/n0)/2 on a hexagonal packing, N the
-//     neighbour count: -0.288 at re 3.1 l0), so the hydrostatic gradient rho g acting on the
-//     strain of a wave gives a spurious force c g k xi: a spring that shortened the first
-//     sloshing period by 12-13 % (validation/sloshing_2d/README.md, "Free decay"). Mbar_i equals
-//     M_i under any affine strain (every M_j alike), so that error goes; a particle displaced
-//     alone changes Mbar_i by about 1/count of its own M_i, so the form keeps most of the
-//     symmetric form's response that holds water at rest. (C_i = M_i^-1 per particle, as in
-//     "corrected", lets water at rest drift: 0.027 m/s in the 50 x 30 pool.)
+//     neighbour count), so the hydrostatic gradient acting on a wave's strain is a spurious
+//     spring on the wave. Mbar_i equals M_i under any affine strain (every M_j alike), so that
+//     error goes; a particle displaced alone changes Mbar_i by about 1/count of its own M_i, so
+//     the form keeps the symmetric form's push toward the middle of the neighbours that holds
+//     water at rest (a per-particle C_i = M_i^-1, "corrected", loses it).
 //   "symmetric_relative": symmetric_corrected with its 2 P_i term taken relative to the
 //     neighbourhood's mean,
 //     <grad P>_i = Mbar_i^-1 sum_{j fluid, wall} (P_j - P_i) f_ij + d/n0 * 2 P_i (F_i - Fbar_i),
 //     F_j = sum_{k fluid, wall, dummy} f_jk (the zeroth moment) and Fbar_i the mean of F_j over i
 //     and its fluid neighbours at re_gradient, as Mbar_i is of M_j. Why: F_i is not zero under a
-//     smooth deformation of the packing (the truncated neighbourhoods of the rows next to a
-//     tilted free surface, the fcc packing's anisotropy under any non-affine flow), and the
-//     2 P_i F_i push then acts as a spring on the wave: the 3D first sloshing mode 5.8 % fast,
-//     the 2D one 3.4 % (validation/sloshing_cube/README.md, sixth slice). A smooth F_j is its
-//     own mean to first order, so that push goes; a particle displaced alone changes F_i and
-//     hardly Fbar_i (its neighbours' changes are opposite), so the push toward the middle of its
-//     neighbours stays. It also drops the smooth upward push that the compression gradient of
-//     water at rest gives (F_i points toward the denser water below): water at rest holds less
-//     well than with symmetric_corrected (validation/hydrostatic/README.md, eighth slice).
+//     smooth deformation of the packing (the truncated neighbourhoods next to a tilted free
+//     surface, the fcc packing's anisotropy), and the 2 P_i F_i push then acts as a spring on the
+//     wave. A smooth F_j is its own mean to first order, so that push goes; a particle displaced
+//     alone changes F_i and hardly Fbar_i, so the push toward the middle of its neighbours stays.
+//     It also drops the smooth upward push of water at rest's compression gradient, so water at
+//     rest holds less well than with symmetric_corrected. The measurements behind each form:
+//     validation/hydrostatic, validation/sloshing_2d and validation/sloshing_cube (READMEs).
 //   "minimum_corrected": C_i applied to the minimum form (P_j - P^_i);
 //   "surface_corrected": that at free-surface particles (field::FreeSurface), "minimum" elsewhere.
 //

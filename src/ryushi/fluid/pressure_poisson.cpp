@@ -12,17 +12,28 @@
 namespace ryushi::fluid {
 namespace {
 
+/// What the loops over the pressure neighbours read, looked up once per pass.
+template <int dim>
+struct PressureLinks {
+  explicit PressureLinks(const scheme::Context<dim>& ctx)
+      : carrier(pressure_carriers(ctx.particles)),
+        x(ctx.particles.template get<field::Position>()),
+        neighbors(ctx.neighbors),
+        re(ctx.laplacian.re) {}
+  const std::vector<std::uint8_t>& carrier;
+  const std::vector<Vec<dim>>& x;
+  const neighbors::NeighborList& neighbors;
+  Real re;
+};
+
 /// f(j, w_ij) for each neighbour j with a pressure and w_ij > 0 at the Laplacian radius.
 template <int dim, class F>
-void for_each_pressure_neighbor(const scheme::Context<dim>& ctx, Index i, F&& f) {
-  const auto& carrier = pressure_carriers(ctx.particles);
-  const auto& x = ctx.particles.template get<field::Position>();
-  const Real re = ctx.laplacian.re;
+void for_each_pressure_neighbor(const PressureLinks<dim>& links, Index i, F&& f) {
   const auto k = static_cast<std::size_t>(i);
-  for (const Index j : ctx.neighbors.of(i)) {
+  for (const Index j : links.neighbors.of(i)) {
     const auto l = static_cast<std::size_t>(j);
-    if (!carrier[l]) continue;
-    const Real w = kernels::weight((x[l] - x[k]).norm(), re);
+    if (!links.carrier[l]) continue;
+    const Real w = kernels::weight((links.x[l] - links.x[k]).norm(), links.re);
     if (w > 0) f(j, w);
   }
 }
@@ -30,15 +41,13 @@ void for_each_pressure_neighbor(const scheme::Context<dim>& ctx, Index i, F&& f)
 /// f(j) for each neighbour j with a pressure within the Laplacian radius (w_ij > 0), without
 /// computing w (the connectivity of the pressure unknowns).
 template <int dim, class F>
-void for_each_pressure_link(const scheme::Context<dim>& ctx, Index i, F&& f) {
-  const auto& carrier = pressure_carriers(ctx.particles);
-  const auto& x = ctx.particles.template get<field::Position>();
-  const Real re2 = ctx.laplacian.re * ctx.laplacian.re;
+void for_each_pressure_link(const PressureLinks<dim>& links, Index i, F&& f) {
+  const Real re2 = links.re * links.re;
   const auto k = static_cast<std::size_t>(i);
-  for (const Index j : ctx.neighbors.of(i)) {
+  for (const Index j : links.neighbors.of(i)) {
     const auto l = static_cast<std::size_t>(j);
-    if (!carrier[l]) continue;
-    const Real r2 = (x[l] - x[k]).squaredNorm();
+    if (!links.carrier[l]) continue;
+    const Real r2 = (links.x[l] - links.x[k]).squaredNorm();
     if (r2 < re2 && r2 > 0) f(j);
   }
 }
@@ -48,6 +57,7 @@ void for_each_pressure_link(const scheme::Context<dim>& ctx, Index i, F&& f) {
 /// a surface particle become isolated. Breadth-first from the unknowns next to the surface.
 template <int dim>
 void classify(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, PressureSystem& sys) {
+  const PressureLinks<dim> links(ctx);
   const Index n = ctx.particles.local_count();
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& carrier = pressure_carriers(ctx.particles);
@@ -73,7 +83,7 @@ void classify(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params
     const auto k = static_cast<std::size_t>(i);
     bool next_to_surface = false;
     if (sys.role[k] == PressureRole::unknown)
-      for_each_pressure_link<dim>(ctx, i, [&](Index j) {
+      for_each_pressure_link<dim>(links, i, [&](Index j) {
         next_to_surface = next_to_surface || j >= n || sys.role[static_cast<std::size_t>(j)] == PressureRole::surface;
       });
     reached[k] = next_to_surface ? 1 : 0;
@@ -83,7 +93,7 @@ void classify(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params
   for (Index i = 0; i < n; ++i)
     if (reached[static_cast<std::size_t>(i)]) queue.push_back(i);
   for (std::size_t q = 0; q < queue.size(); ++q)
-    for_each_pressure_link<dim>(ctx, queue[q], [&](Index j) {
+    for_each_pressure_link<dim>(links, queue[q], [&](Index j) {
       const auto l = static_cast<std::size_t>(j);
       if (j < n && sys.role[l] == PressureRole::unknown && !reached[l]) {
         reached[l] = 1;
@@ -125,6 +135,7 @@ void assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidPar
     sys.particle_of.push_back(i);
   }
   const auto rows = static_cast<Index>(sys.particle_of.size());
+  const PressureLinks<dim> links(ctx);
   const Real c = 2 * Real(dim) / (ctx.laplacian.lattice.lambda0 * ctx.laplacian.lattice.n0);
   const Real diagonal_shift = params.compressibility * params.density / (dt * dt);
   const Real full_diagonal = c * ctx.laplacian.lattice.n0 + diagonal_shift;
@@ -140,7 +151,7 @@ void assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidPar
   parallel_for(rows, [&](Index r) {
     int count = 1;
     if (unknown_row(r))
-      for_each_pressure_neighbor<dim>(ctx, sys.particle_of[static_cast<std::size_t>(r)],
+      for_each_pressure_neighbor<dim>(links, sys.particle_of[static_cast<std::size_t>(r)],
                                     [&](Index j, Real) { count += is_unknown(j) ? 1 : 0; });
     length[static_cast<std::size_t>(r)] = count;
   });
@@ -160,7 +171,7 @@ void assemble_pressure_system(const scheme::Context<dim>& ctx, const MpsFluidPar
     int diag_at = -1;
     Real diag = diagonal_shift;
     const bool unknown = unknown_row(r);
-    for_each_pressure_neighbor<dim>(ctx, i, [&](Index j, Real w) {
+    for_each_pressure_neighbor<dim>(links, i, [&](Index j, Real w) {
       if (diag_at < 0 && j > i && unknown) diag_at = at++;
       diag += c * w;
       if (!unknown || !is_unknown(j)) return;

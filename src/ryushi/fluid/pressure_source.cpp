@@ -15,22 +15,18 @@ namespace ryushi::fluid {
 namespace {
 
 template <int dim>
-Real density_deviation(const scheme::Context<dim>& ctx, Index i) {
-  const Real n0 = ctx.number_density.lattice.n0;
-  return (ctx.particles.template get<field::NumberDensity>()[static_cast<std::size_t>(i)] - n0) / n0;
-}
-
-template <int dim>
 class NumberDensitySource final : public PressureSource<dim> {
  public:
   std::string name() const override { return "number_density"; }
   void compute(const scheme::Context<dim>& ctx, const MpsFluidParams<dim>& params, Real dt,
                std::span<Real> b) const override {
     const auto& carrier = pressure_carriers(ctx.particles);
+    const auto& n = ctx.particles.template get<field::NumberDensity>();
+    const Real n0 = ctx.number_density.lattice.n0;
     const Real scale = params.source_relaxation * params.density / (dt * dt);
     parallel_for(ctx.particles.local_count(), [&](Index i) {
       const auto k = static_cast<std::size_t>(i);
-      b[k] = carrier[k] ? scale * density_deviation(ctx, i) : 0;
+      b[k] = carrier[k] ? scale * ((n[k] - n0) / n0) : 0;
     });
   }
 };
@@ -44,6 +40,8 @@ class MixedSource final : public PressureSource<dim> {
     const auto& store = ctx.particles;
     const auto& carrier = pressure_carriers(store);
     const auto& u = store.template get<field::Velocity>();
+    const auto& n = store.template get<field::NumberDensity>();
+    const Real n0 = ctx.number_density.lattice.n0;
     const auto x = ctx.positions();
     const Real re = ctx.gradient.re;
     const Real div_scale = Real(dim) / ctx.gradient.lattice.n0;
@@ -61,7 +59,7 @@ class MixedSource final : public PressureSource<dim> {
                                                    const auto l = static_cast<std::size_t>(j);
                                                    if (carrier[l]) div += (u[l] - u[k]).dot(dx) * (w / r2);
                                                  });
-      b[k] = -rho / dt * div_scale * div + gamma * rho / (dt * dt) * density_deviation(ctx, i);
+      b[k] = -rho / dt * div_scale * div + gamma * rho / (dt * dt) * ((n[k] - n0) / n0);
     });
   }
 };

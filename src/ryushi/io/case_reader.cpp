@@ -38,7 +38,9 @@ SimulationSpec read_simulation(TableReader& t, const std::string& default_name, 
   t.check(s.end_time == 0 || s.time_step <= s.end_time, "time_step",
           fmt::format("{} exceeds end_time {}", s.time_step, s.end_time));
   s.domain_min = t.required_vector("domain_min", dims::length, d);
-  s.outside_domain = t.optional_choice("outside_domain", {"error", "remove_fluid"}, "error");
+  using Outside = SimulationSpec::OutsideDomain;
+  static const EnumNames<Outside> outside = {{"error", Outside::error}, {"remove_fluid", Outside::remove_fluid}};
+  s.outside_domain = t.optional_enum("outside_domain", outside, s.outside_domain);
   s.max_fluid_removed = t.optional_quantity("max_fluid_removed", dims::none, s.max_fluid_removed);
   t.check(s.max_fluid_removed >= 0 && s.max_fluid_removed <= 1, "max_fluid_removed",
           fmt::format("must be in [0, 1] (a fraction of the fluid particles; got {})", s.max_fluid_removed));

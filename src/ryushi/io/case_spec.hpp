@@ -141,9 +141,9 @@ struct SimulationSpec {
   Real end_time = 0;             ///< s
   Real time_step = 0;            ///< s; 0 = chosen by the solver
   Point domain_min, domain_max;  ///< m; particles leaving this box are an error
-  /// "error": a particle leaving the domain stops the run naming it; "remove_fluid": a fluid
+  /// error: a particle leaving the domain stops the run naming it; remove_fluid: a fluid
   /// particle leaving it is deleted (splash thrown out of an open tank), any other is an error
-  std::string outside_domain = "error";
+  enum class OutsideDomain { error, remove_fluid } outside_domain = OutsideDomain::error;
   /// with "remove_fluid": the largest fraction of the initial fluid particles that may be
   /// removed before the run stops (more usually means the flow blew up)
   Real max_fluid_removed = 0.05;

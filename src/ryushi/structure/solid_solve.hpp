@@ -11,8 +11,8 @@
 // together. Throws SolverError (linsolve::require_converged) if the solve did not converge.
 //
 // AMG preconditioner from the springs system. With surface = traction the traction rows make
-// the symmetric part of the 3D matrix K indefinite, and BoomerAMG's V-cycle on K diverges
-// (bench/solid_3d_amg.md: no progress at re = 2.1-2.5 l0). The springs system of the same
+// the symmetric part of the 3D matrix K indefinite, and BoomerAMG's V-cycle on K diverges at
+// small re (bench/solid_3d_amg.md). The springs system of the same
 // input (surface = springs: the seed's row (11) at every particle; same unknowns, same
 // prescribed rows, eliminated the same way) is M-matrix-like, and its V-cycle preconditions K
 // well: GMRES iterates on the traction K (solution and residual are K's), the hierarchy is
@@ -45,10 +45,9 @@ struct SolidSolveResult {
 ///   automatic  springs in 3D with surface = traction and re < 3 l0, the operator otherwise;
 ///   springs    the springs system of the same input (whenever surface = traction);
 ///   operator_matrix  the matrix solved.
-/// Why automatic draws the line there (gmres_amg iterations to 1e-8 on the 3D cantilever of
-/// bench_solid at 972 particles, operator / springs; bench/solid_3d_amg.md): re 2.1 and 2.5 l0
-/// no convergence / 355 and 180; re 2.75: 136 / 172; re 3.0: 55 / 197; re 4.0: 49 / 194. In 2D
-/// the operator's hierarchy works: 26 / 74 at 1e4 particles, 29 / 76 at 1e5 (re 2.1).
+/// Automatic draws the line where the operator's own hierarchy starts to converge, and
+/// converges faster than the springs' one: 3D from re = 3 l0 on, 2D always
+/// (bench/solid_3d_amg.md has the iteration counts).
 enum class AmgPreconditioner { automatic, springs, operator_matrix };
 
 /// Whether the springs system should precondition: the backend accepts a preconditioner matrix

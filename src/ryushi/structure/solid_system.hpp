@@ -47,13 +47,11 @@
 // that is singular. Both treatments are exact for linear fields; `traction` is exact for
 // quadratic fields at every row and, with cubic fits, for cubic fields at every near-surface
 // row; with form = cubic as well, at every row, so a cubic solution (the Timoshenko
-// cantilever) is reproduced to round-off. Why cubic is not the default
-// (validation/cantilever/README.md): on a smooth non-polynomial field both fits converge at
-// second order with errors within 1.5x of each other (the interior rows' O(l0^2) error
-// dominates), and where a traction face meets a free face with incompatible data (a uniform
-// end shear on a clamped beam) the cubic rows converge more slowly (observed order 1.1 against
-// 1.7 in 2D) and make the beam more flexible than the quadratic rows do: +5.4 % and +2.8 % at
-// l0 = b/16 and b/32 in 2D, +11 % at b/8 in 3D.
+// cantilever) is reproduced to round-off. Cubic fits are not the default: on a smooth field
+// both converge at second order (the interior rows' O(l0^2) error dominates), and where a
+// traction face meets a free face with incompatible data (a uniform end shear on a clamped
+// beam) the cubic rows converge more slowly and make the beam more flexible
+// (validation/cantilever/README.md has the measurements).
 //
 // Symmetry planes (`symmetry`): a particle near one has, beside its bonds, the mirror images of
 // its partners (symmetry_planes.hpp) in every sum above, so its rows are those of the whole

@@ -81,9 +81,11 @@ TEST(FluidSolidCoupling, OneWayKeepsTheWallTwoWayMovesItTowardItsDisplacement) {
       }
     }
     EXPECT_GT(top_u, 1e-4);  // the top deflects outward, ~0.3 mm
-    // After 50 steps at omega = 0.1 the wall has taken all but 0.9^50 = 0.5 % of its displacement
-    // (and the noise of the water's pressure).
-    if (two_way) EXPECT_NEAR(top_moved, top_u, 0.1 * top_u);
+    // After 50 relaxed moves (omega from 0.1, then Aitken's) the wall has taken its displacement
+    // to within the noise of the water's pressure.
+    if (two_way) {
+      EXPECT_NEAR(top_moved, top_u, 0.1 * top_u);
+    }
   }
 }
 
@@ -101,7 +103,9 @@ TEST(FluidSolidCoupling, DrySolidParticlesAreDummiesToTheFluid) {
   const auto& carrier = fluid::pressure_carriers(ctx.particles);
   const auto& x = ctx.particles.get<field::Position>();
   for (Index i = 0; i < ctx.particles.local_count(); ++i)
-    if (kind[i] == Kind::solid && (x[i].x() > 0.22 || x[i].y() > 0.23)) EXPECT_EQ(carrier[i], 0) << x[i].transpose();
+    if (kind[i] == Kind::solid && (x[i].x() > 0.22 || x[i].y() > 0.23)) {
+      EXPECT_EQ(carrier[i], 0) << x[i].transpose();
+    }
 }
 
 TEST(FluidSolidCoupling, CouplingSectionErrorsNameTheKey) {
