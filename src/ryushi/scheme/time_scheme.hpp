@@ -14,6 +14,7 @@
 
 #include "ryushi/scheme/context.hpp"
 #include "ryushi/scheme/exchange.hpp"
+#include "ryushi/scheme/time_step.hpp"
 
 namespace ryushi::scheme {
 
@@ -35,22 +36,11 @@ class TimeScheme {
   virtual std::map<std::string, double> statistics() const { return {}; }
 };
 
-}  // namespace ryushi::scheme
-
-namespace ryushi::scheme {
-
 /// One step of `s` alone (no other scheme, nothing to exchange), as a run of it would take:
 /// dt = next_time_step(its stable step, fixed_step, ctx.time, end_time), the step, then the
 /// clock (ctx.time, ctx.step). Returns dt. For tests and benchmarks that drive one scheme.
 template <int dim>
-Real step_alone(TimeScheme<dim>& s, Context<dim>& ctx, Real fixed_step, Real end_time);
-
-}  // namespace ryushi::scheme
-
-#include "ryushi/scheme/time_step.hpp"
-
-template <int dim>
-ryushi::Real ryushi::scheme::step_alone(TimeScheme<dim>& s, Context<dim>& ctx, Real fixed_step, Real end_time) {
+Real step_alone(TimeScheme<dim>& s, Context<dim>& ctx, Real fixed_step, Real end_time) {
   const Real dt = next_time_step(s.stable_time_step(ctx), fixed_step, ctx.time, end_time);
   NoExchange<dim> none;
   s.step(ctx, dt, none);
@@ -58,3 +48,6 @@ ryushi::Real ryushi::scheme::step_alone(TimeScheme<dim>& s, Context<dim>& ctx, R
   ++ctx.step;
   return dt;
 }
+
+}  // namespace ryushi::scheme
+

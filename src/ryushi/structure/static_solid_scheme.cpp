@@ -23,6 +23,81 @@ namespace {
 const char* const singular_hint =
     " (a singular system usually means a body is not held against rigid motion: prescribe enough displacement "
     "components to stop every translation and rotation)";
+
+/// InputError naming the first solid body of `bodies` no prescribed displacement holds.
+template <int dim>
+void require_held(const io::CaseSpec& spec, const ParticleStore<dim>& store, const SolidLoads<dim>& loads,
+                  const std::set<int>& bodies) {
+  const auto& body = store.template get<ryushi::field::Body>();
+  for (const int b : bodies) {
+    bool held = false;
+    for (std::size_t i = 0; i < loads.fixed.size() && !held; ++i) held = body[i] == b && loads.fixed[i] != 0;
+    if (!held)
+      throw InputError(fmt::format("{}: body '{}' is not held against rigid motion: prescribe a "
+                                   "displacement on some of its particles ([boundary.NAME] type = "
+                                   "\"displacement\")", spec.file, spec.bodies[static_cast<std::size_t>(b)].name));
+  }
+}
+
+/// The input of the assembly: the particles' moduli, the loads, the rows chosen by the settings.
+template <int dim>
+SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighbors::BondList<dim>& bonds,
+                                   const std::vector<bool>& in_system,
+                                   const std::vector<const ElasticConstants*>& material, const SolidLoads<dim>& loads,
+                                   std::vector<Real> radius, const StaticSolidSettings& settings) {
+  const std::size_t n = material.size();
+  SolidSystemInput<dim> in;
+  in.x = ctx.positions();
+  in.bonds = &bonds;
+  in.unknown = number_unknowns(in_system);
+  in.mu.assign(n, 0.0);
+  in.lambda.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (const auto* c = material[i]) {
+      in.mu[i] = c->mu;
+      in.lambda[i] = c->lambda;
+    }
+  in.surface = settings.surface;
+  in.body_force = loads.body_force;
+  if (in.surface == SurfaceTreatment::springs) {
+    for (std::size_t i = 0; i < in.body_force.size(); ++i) in.body_force[i] += loads.traction_force[i];
+  } else {
+    in.traction_normal = loads.traction_normal;
+    in.traction = loads.traction;
+  }
+  in.radius = std::move(radius);
+  in.fixed = loads.fixed;
+  in.fixed_value = loads.fixed_value;
+  in.re = ctx.laplacian.re;
+  in.n0 = ctx.laplacian.lattice.n0;
+  in.form = settings.gradient;
+  in.surface_fit_order = settings.surface_fit_order;
+  in.symmetry = loads.symmetry;
+  return in;
+}
+
+/// The linear solver's settings for the system of `bodies` (named in its messages).
+template <int dim>
+linsolve::SolverParams solver_params(const io::CaseSpec& spec, const StaticSolidSettings& settings,
+                                     const std::set<int>& bodies) {
+  linsolve::SolverParams params = settings.solver;
+  // AMG on the 2D displacement-only system: nodal coarsening (both components of a particle
+  // coarsened as one) takes half the iterations of the unknown-based approach; in 3D it is the
+  // other way round (bench/README.md).
+  params.amg_nodal = settings.eliminate && dim == 2;
+  // 2D eliminated system: forward Gauss-Seidel down, backward up and strength threshold 0.4: the
+  // same iterations, a cheaper V-cycle (bench/README.md). The fluid sets its own AMG settings
+  // (fluid_params.cpp).
+  if (settings.eliminate && dim == 2) {
+    params.amg_strong_threshold = 0.4;
+    params.amg_smoother = linsolve::AmgSmoother::forward_backward_gauss_seidel;
+  }
+  std::string names;
+  for (const int b : bodies) names += (names.empty() ? "'" : ", '") + spec.bodies[static_cast<std::size_t>(b)].name + "'";
+  params.system_name = "static solid " + names;
+  return params;
+}
+
 }  // namespace
 
 const io::EnumNames<RotationDivergenceForm>& gradient_form_names() {
@@ -89,7 +164,6 @@ template <int dim>
 void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   auto& store = ctx.particles;
   const Index n = store.local_count();
-  const auto& body = store.template get<ryushi::field::Body>();
   const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
   const std::vector<bool> in_system = materials_.in_system(store);
   const std::set<int> solid_bodies = materials_.bodies_present(store);
@@ -103,74 +177,25 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   const std::vector<Real> radius = particle_radii<dim>(store, in_system, re_, ctx.l0, spec_.file);
   bonds_ = solid_bonds<dim>(ctx, in_system, radius);
 
-  // 2. Loads and constraints; every solid body must be held.
+  // 2. Loads and constraints; every solid body must be held (solid_boundary.hpp).
   const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
-  for (const int b : solid_bodies) {
-    bool held = false;
-    for (Index i = 0; i < n && !held; ++i)
-      held = body[static_cast<std::size_t>(i)] == b && loads.fixed[static_cast<std::size_t>(i)] != 0;
-    if (!held)
-      throw InputError(fmt::format("{}: body '{}' is not held against rigid motion: prescribe a "
-                                   "displacement on some of its particles ([boundary.NAME] type = "
-                                   "\"displacement\")", spec_.file, spec_.bodies[static_cast<std::size_t>(b)].name));
-  }
+  require_held<dim>(spec_, store, loads, solid_bodies);
   symmetry_ = loads.symmetry;
 
   // 3. Assembly (solid_system.hpp).
-  SolidSystemInput<dim> in;
-  in.x = ctx.positions();
-  in.bonds = &bonds_;
-  in.unknown = number_unknowns(in_system);
-  in.mu.assign(static_cast<std::size_t>(n), 0.0);
-  in.lambda.assign(static_cast<std::size_t>(n), 0.0);
-  for (Index i = 0; i < n; ++i)
-    if (const auto* c = material[static_cast<std::size_t>(i)]) {
-      in.mu[static_cast<std::size_t>(i)] = c->mu;
-      in.lambda[static_cast<std::size_t>(i)] = c->lambda;
-    }
-  in.surface = settings_.surface;
-  in.body_force = loads.body_force;
-  if (in.surface == SurfaceTreatment::springs) {
-    for (std::size_t i = 0; i < in.body_force.size(); ++i) in.body_force[i] += loads.traction_force[i];
-  } else {
-    in.traction_normal = loads.traction_normal;
-    in.traction = loads.traction;
-  }
-  in.radius = radius;
-  in.fixed = loads.fixed;
-  in.fixed_value = loads.fixed_value;
-  in.re = re_;
-  in.n0 = ctx.laplacian.lattice.n0;
-  in.form = settings_.gradient;
-  in.surface_fit_order = settings_.surface_fit_order;
-  in.symmetry = loads.symmetry;
+  const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, in_system, material, loads, radius, settings_);
   system_ = assemble_solid_system<dim>(in);
   stats_["assembly_seconds"] = assembly.seconds();
 
-  // 4. The solver, set up once for every solve to come (solid_solve.hpp).
-  std::string names;
-  for (const int b : solid_bodies) names += (names.empty() ? "'" : ", '") + spec_.bodies[static_cast<std::size_t>(b)].name + "'";
-  linsolve::SolverParams params = settings_.solver;
-  // AMG on the 2D displacement-only system: nodal coarsening (both components of a particle
-  // coarsened as one) takes half the iterations of the unknown-based approach; in 3D it is the
-  // other way round (bench/README.md).
-  params.amg_nodal = settings_.eliminate && dim == 2;
-  // 2D eliminated system: forward Gauss-Seidel down, backward up and strength threshold 0.4: the
-  // same iterations, a V-cycle ~21 % cheaper (bench/README.md). The fluid sets its own AMG
-  // settings (fluid_params.cpp).
-  if (settings_.eliminate && dim == 2) {
-    params.amg_strong_threshold = 0.4;
-    params.amg_smoother = linsolve::AmgSmoother::forward_backward_gauss_seidel;
-  }
-  params.system_name = "static solid " + names;
-  // The AMG hierarchy from the springs system of the same bodies where the traction rows would
-  // make the V-cycle diverge (3D, re < 3 l0; solid_solve.hpp).
+  // 4. The solver, set up once for every solve to come (solid_solve.hpp); its AMG hierarchy
+  // from the springs system of the same bodies where the traction rows would make the V-cycle
+  // diverge (3D, re < 3 l0).
+  const linsolve::SolverParams params = solver_params<dim>(spec_, settings_, solid_bodies);
   const AmgPreconditioner choice = settings_.amg_preconditioner;
   const bool springs_preconditioner = use_springs_preconditioner(dim, re_ / ctx.l0, in.surface, choice, params);
   if (choice == AmgPreconditioner::springs && in.surface == SurfaceTreatment::traction && !springs_preconditioner)
     throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"springs\" needs an AMG linear_solver "
                                  "(gmres_amg, bicgstab_amg), got '{}'", spec_.file, params.type));
-  system_name_ = params.system_name;
   solver_.reset();
   try {
     solver_ = std::make_unique<SolidSolver<dim>>(system_, params, settings_.eliminate,

@@ -75,7 +75,6 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::vector<SymmetryPlane> symmetry_;
   SolidSystem system_;                ///< assembled once; its particle_of follows the particles
   std::unique_ptr<SolidSolver<dim>> solver_;  ///< set up once (factorisation, hierarchy)
-  std::string system_name_;
   long solves_ = 0;
   double solve_seconds_ = 0;
   std::map<std::string, double> stats_;
