@@ -13,14 +13,14 @@
 
 namespace ryushi::fsi {
 
-FluidSolidSettings read_fluid_solid_settings(io::TableReader& t, const io::CaseSpec& spec) {
+// (The bodies are read after the sections: their names are checked when the coupling is built.)
+FluidSolidSettings read_fluid_solid_settings(io::TableReader& t, const io::CaseSpec&) {
   FluidSolidSettings s;
   s.source = t.ref();
   s.two_way = t.optional<bool>("two_way", s.two_way);
   s.relaxation = t.optional_quantity("relaxation", io::dims::none, s.relaxation);
   t.check(s.relaxation > 0 && s.relaxation <= 1, "relaxation", fmt::format("must be in (0, 1] (got {})", s.relaxation));
   s.bodies = t.optional<std::vector<std::string>>("bodies", s.bodies);
-  (void)spec;  // bodies are read after the sections: the names are checked when the coupling is built
   return s;
 }
 
@@ -43,10 +43,13 @@ FluidSolidCoupling<dim>::FluidSolidCoupling(const io::CaseSpec& spec)
 }
 
 template <int dim>
-bool FluidSolidCoupling<dim>::coupled(const scheme::Context<dim>& ctx, std::size_t k) const {
+std::vector<std::uint8_t> FluidSolidCoupling<dim>::coupled(const scheme::Context<dim>& ctx) const {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   const auto& body = ctx.particles.template get<field::Body>();
-  return kind[k] == Kind::solid && body_coupled_[static_cast<std::size_t>(body[k])];
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(ctx.particles.local_count()));
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = kind[k] == Kind::solid && body_coupled_[static_cast<std::size_t>(body[k])];
+  return out;
 }
 
 template <int dim>
@@ -78,9 +81,10 @@ void FluidSolidCoupling<dim>::load_solids(scheme::Context<dim>& ctx) {
   const std::span<const Real> ps(p.data(), p.size());
   const Real re = ctx.gradient.re;
   const Real scale = fluid::pressure_force_scale<dim>(ctx.l0, ctx.gradient.lattice.n0);
+  const std::vector<std::uint8_t> coupled_now = coupled(ctx);
   parallel_for(store.local_count(), [&](Index j) {
     const auto k = static_cast<std::size_t>(j);
-    if (!coupled(ctx, k)) return;
+    if (!coupled_now[k]) return;
     force[k] = carrier[k] ? fluid::fluid_pressure_force_on<dim>(j, x, ps, ctx.neighbors.of(j), re, scale,
                                                                 [&](Index i) { return kind[static_cast<std::size_t>(i)] == Kind::fluid; })
                           : Vec<dim>::Zero();
@@ -89,7 +93,7 @@ void FluidSolidCoupling<dim>::load_solids(scheme::Context<dim>& ctx) {
   wet_ = 0;
   for (Index j = 0; j < store.local_count(); ++j) {
     const auto k = static_cast<std::size_t>(j);
-    if (!coupled(ctx, k)) continue;
+    if (!coupled_now[k]) continue;
     total_ += force[k];
     wet_ += carrier[k];
   }
@@ -104,18 +108,19 @@ void FluidSolidCoupling<dim>::move_solids(scheme::Context<dim>& ctx, Real dt, bo
   const auto& u = store.template get<field::Displacement>();
   auto& last = store.template get<field::CouplingResidual>();
   const Index n = store.local_count();
+  const std::vector<std::uint8_t> coupled_now = coupled(ctx);
   // Aitken's omega from this residual and the last one (global sums, one pass each).
   Real omega = initial ? 1 : settings_.relaxation;
   if (!initial && moves_ > 0) {
     const Real numerator = parallel_sum(n, Real{0}, [&](Index j) {
       const auto k = static_cast<std::size_t>(j);
-      if (!coupled(ctx, k)) return Real{0};
+      if (!coupled_now[k]) return Real{0};
       const Vec<dim> r = reference[k] + u[k] - x[k];
       return last[k].dot(r - last[k]);
     });
     const Real denominator = parallel_sum(n, Real{0}, [&](Index j) {
       const auto k = static_cast<std::size_t>(j);
-      if (!coupled(ctx, k)) return Real{0};
+      if (!coupled_now[k]) return Real{0};
       return (reference[k] + u[k] - x[k] - last[k]).squaredNorm();
     });
     omega = denominator > 0 ? std::clamp<Real>(-omega_ * numerator / denominator, 1e-3, 1) : omega_;
@@ -123,7 +128,7 @@ void FluidSolidCoupling<dim>::move_solids(scheme::Context<dim>& ctx, Real dt, bo
   auto* velocity = store.template has<field::Velocity>() ? &store.template get<field::Velocity>() : nullptr;
   parallel_for(n, [&](Index j) {
     const auto k = static_cast<std::size_t>(j);
-    if (!coupled(ctx, k)) return;
+    if (!coupled_now[k]) return;
     const Vec<dim> r = reference[k] + u[k] - x[k];
     const Vec<dim> moved = x[k] + omega * r;
     if (velocity && dt > 0) (*velocity)[k] = (moved - x[k]) / dt;

@@ -81,8 +81,8 @@ class FluidSolidCoupling final : public scheme::Coupling<dim> {
   /// x_j <- x_j + omega (X_j + u_j - x_j) for the coupled solid particles; omega = 1 at the
   /// start, then `relaxation`, then Aitken's.
   void move_solids(scheme::Context<dim>& ctx, Real dt, bool initial);
-  /// Whether particle k is of a coupled solid body.
-  bool coupled(const scheme::Context<dim>& ctx, std::size_t k) const;
+  /// Per local particle: 1 if it is of a coupled solid body.
+  std::vector<std::uint8_t> coupled(const scheme::Context<dim>& ctx) const;
 
   FluidSolidSettings settings_;
   std::vector<bool> body_coupled_;  ///< per body id
