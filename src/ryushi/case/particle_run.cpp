@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <iostream>
 #include <limits>
 
@@ -38,11 +37,7 @@ Real ParticleRun<dim>::next_time_step() const {
   for (const auto& s : schemes_.schemes)
     if (s->transient()) limit = std::min(limit, s->stable_time_step(ctx_));
   const auto& sim = spec_.simulation;
-  const Real dt = scheme::next_time_step(limit, sim.time_step, ctx_.time, sim.end_time);
-  if (!std::isfinite(dt))
-    throw DomainError(fmt::format("solver '{}': no time-step limit applies at t = {} s (nothing moves, no gravity, "
-                                  "no viscosity): set simulation.time_step", spec_.solver_label(), ctx_.time));
-  return dt;
+  return scheme::next_time_step(limit, sim.time_step, ctx_.time, sim.end_time, spec_.solver_label());
 }
 
 template <int dim>

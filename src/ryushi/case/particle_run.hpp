@@ -30,7 +30,7 @@ class ParticleRun final : public Simulation {
 
  private:
   /// The step from now: the fixed step, or the smallest limit of the transient schemes, landing
-  /// on end_time. DomainError when nothing limits it and no step is fixed.
+  /// on end_time (scheme::next_time_step).
   Real next_time_step() const;
   /// Every scheme's and coupling's statistics; a key two of them report is kept as SOLVER.key.
   std::map<std::string, double> statistics() const;

@@ -92,8 +92,7 @@ void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   if (params_.remove_fluid_outside_domain) let_fluid_leave_domain<dim>(ctx);
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   fluid_initial_ = static_cast<Index>(std::count(kind.begin(), kind.begin() + ctx.particles.local_count(), Kind::fluid));
-  ctx.update_neighbors();
-  mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
+  refresh_neighbors(ctx);
   update_number_density<dim>(ctx, params_);
   // Settled start: full steps before t = 0, walls fixed, the fluid's velocities zeroed after each.
   for (int s = 0; s < params_.settle_steps; ++s) {
@@ -103,6 +102,12 @@ void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
     correction_phase(ctx, dt, when, true);
     ++settle_steps_done_;
   }
+}
+
+template <int dim>
+void MpsFluidScheme<dim>::refresh_neighbors(scheme::Context<dim>& ctx) const {
+  ctx.update_neighbors();
+  mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
 }
 
 template <int dim>
@@ -133,8 +138,7 @@ void MpsFluidScheme<dim>::pressure_phase(scheme::Context<dim>& ctx, Real dt, con
           "time_step; raise max_fluid_removed if the splash is real)",
           when, fluid_removed_, fluid_initial_, params_.max_fluid_removed));
     if (params_.reorder_interval > 0 && ctx.step % params_.reorder_interval == 0) restore_spatial_order<dim>(ctx);
-    ctx.update_neighbors();
-    mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
+    refresh_neighbors(ctx);
   }
   {
     ScopedTimer timer(seconds_explicit_);
@@ -143,8 +147,7 @@ void MpsFluidScheme<dim>::pressure_phase(scheme::Context<dim>& ctx, Real dt, con
   }
   {
     ScopedTimer timer(seconds_neighbors_);
-    ctx.update_neighbors();
-    mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);
+    refresh_neighbors(ctx);
   }
   {
     ScopedTimer timer(seconds_density_);

@@ -71,6 +71,9 @@ class MpsFluidScheme final : public scheme::TimeScheme<dim> {
   const linsolve::SolveReport& last_solve() const { return last_solve_; }
 
  private:
+  /// The neighbour lists at the current positions, and who carries a pressure there.
+  void refresh_neighbors(scheme::Context<dim>& ctx) const;
+
   MpsFluidParams<dim> params_;
   std::unique_ptr<PressureSource<dim>> source_;
   std::unique_ptr<linsolve::LinearSolver> solver_;

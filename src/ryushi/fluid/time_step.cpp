@@ -1,12 +1,9 @@
 #include "ryushi/fluid/time_step.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/scheme/time_step.hpp"
 
@@ -35,12 +32,10 @@ Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<
 template <int dim>
 Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time,
                Real wall_speed) {
+  // (The limit is not needed under a fixed step: the largest speed is a pass over the particles.)
   const Real limit = params.fixed_time_step > 0 ? params.fixed_time_step
                                                 : stable_time_step<dim>(particles, params, l0, wall_speed);
-  if (!std::isfinite(limit))
-    throw DomainError(fmt::format("solver 'mps_fluid': no time-step limit applies at t = {} s (fluid at rest, "
-                                  "no gravity, no viscosity): set simulation.time_step", time));
-  return scheme::next_time_step(limit, params.fixed_time_step, time, params.end_time);
+  return scheme::next_time_step(limit, params.fixed_time_step, time, params.end_time, "mps_fluid");
 }
 
 template Real max_fluid_speed<2>(const ParticleStore<2>&);

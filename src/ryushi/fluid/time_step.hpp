@@ -24,8 +24,8 @@ template <int dim>
 Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0,
                       Real wall_speed = 0);
 
-/// The step the fluid takes alone at `time`: scheme::next_time_step of the limit, the fixed
-/// step and end_time of params. DomainError if no limit applies and no fixed step is given.
+/// The step the fluid takes alone at `time` (its settled start): scheme::next_time_step of the
+/// limit, the fixed step and end_time of params (DomainError if nothing limits it).
 template <int dim>
 Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0, Real time,
                Real wall_speed = 0);

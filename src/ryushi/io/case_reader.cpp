@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "ryushi/core/error.hpp"
@@ -138,16 +139,11 @@ Spec read_typed_entry(const std::string& name, TableReader& t, const CaseSpec& s
   return e;
 }
 
-/// The solver a boundary type acts with ("" for any), nullptr for an unknown type.
-const TypeSchema* boundary_type(const CaseSchema& schema, const std::string& type, std::string& solver) {
-  solver.clear();
-  if (const TypeSchema* t = find_type(schema.boundaries, type)) return t;
+/// The solver a boundary type acts with ("" for any, or for an unknown type).
+std::string solver_of_boundary(const CaseSchema& schema, const std::string& type) {
   for (const auto& s : schema.solvers)
-    if (const TypeSchema* t = find_type(s.boundaries, type)) {
-      solver = s.name;
-      return t;
-    }
-  return nullptr;
+    if (find_type(s.boundaries, type)) return s.name;
+  return "";
 }
 
 std::vector<TypeSchema> all_boundary_types(const CaseSchema& schema) {
@@ -159,8 +155,7 @@ std::vector<TypeSchema> all_boundary_types(const CaseSchema& schema) {
 BoundarySpec read_boundary(const std::string& name, TableReader& t, const CaseSpec& spec, const CaseSchema& schema) {
   BoundarySpec b = read_typed_entry<BoundarySpec>(name, t, spec, all_boundary_types(schema));
   // A boundary the case's solvers would ignore is an error, not a silent no-op.
-  std::string solver;
-  boundary_type(schema, b.type, solver);
+  const std::string solver = solver_of_boundary(schema, b.type);
   if (!solver.empty() && !spec.runs(solver))
     throw InputError(fmt::format("{}: boundary '{}' of type '{}' acts only with solver '{}' (the case's "
                                  "simulation.solver is '{}')", b.source.where(), name, b.type, solver,
@@ -180,6 +175,29 @@ ProbeSpec read_probe(const std::string& name, TableReader& t, const CaseSpec& sp
   if (auto s = p.options.find("statistic"); s != p.options.end()) p.statistic = s->second;
   t.finish();
   return p;
+}
+
+/// The settings in `section`, read by `read` (an absent section is read as an empty table: every
+/// default applies; a key nobody asked for is an error). When the case does not run `owner`, the
+/// section must be absent, and nothing is read.
+std::any read_section(TableReader& top, const std::string& section, bool runs, const std::string& owner,
+                      const std::function<std::any(TableReader&, const CaseSpec&)>& read, const CaseSpec& spec,
+                      const TomlContext& context) {
+  std::optional<TableReader> t;
+  if (!section.empty()) t = top.optional_table(section);
+  if (!runs) {
+    if (t)
+      throw InputError(fmt::format("{}: [{}] holds the settings of {}, which this case does not run "
+                                   "(simulation.solver is '{}')", t->ref().where(), section, owner,
+                                   spec.solver_label()));
+    return {};
+  }
+  if (!read) return {};
+  toml::table empty;
+  TableReader r = t ? *t : TableReader(empty, section, context, top.line());
+  std::any settings = read(r, spec);
+  r.finish();
+  return settings;
 }
 
 /// With several solvers: the coupling registered for exactly that set (the solvers put in its
@@ -205,17 +223,10 @@ void read_coupling(TableReader& top, CaseSpec& spec, const CaseSchema& schema, c
     spec.coupling = found->name;
   }
   for (const auto& c : schema.couplings) {
-    if (c.section.empty()) continue;
-    std::optional<TableReader> t = top.optional_table(c.section);
-    if (t && found != &c)
-      throw InputError(fmt::format("{}: [{}] holds the settings of the coupling '{}' of {}, which this case does not "
-                                   "run (simulation.solver is '{}')", t->ref().where(), c.section, c.name,
-                                   join(c.solvers, " + "), spec.solver_label()));
-    if (found != &c) continue;
-    toml::table empty;
-    TableReader section = t ? *t : TableReader(empty, c.section, context, top.line());
-    spec.coupling_settings = c.read(section, spec);
-    section.finish();
+    std::any settings = read_section(top, c.section, found == &c,
+                                     fmt::format("the coupling '{}' of {}", c.name, join(c.solvers, " + ")), c.read,
+                                     spec, context);
+    if (found == &c) spec.coupling_settings = std::move(settings);
   }
 }
 
@@ -223,26 +234,10 @@ void read_coupling(TableReader& top, CaseSpec& spec, const CaseSchema& schema, c
 /// a section of a solver the case does not run is an error.
 void read_solver_sections(TableReader& top, CaseSpec& spec, const CaseSchema& schema, const TomlContext& context) {
   for (const auto& solver : schema.solvers) {
-    if (solver.section.empty()) {
-      if (spec.runs(solver.name) && solver.read) {
-        toml::table empty;
-        TableReader t(empty, "", context, top.line());
-        spec.solver_settings[solver.name] = solver.read(t, spec);
-      }
-      continue;
-    }
-    std::optional<TableReader> t = top.optional_table(solver.section);
-    if (!spec.runs(solver.name)) {
-      if (t)
-        throw InputError(fmt::format("{}: [{}] holds the settings of solver '{}', which this case does not run "
-                                     "(simulation.solver is '{}')", t->ref().where(), solver.section, solver.name,
-                                     spec.solver_label()));
-      continue;
-    }
-    toml::table empty;
-    TableReader section = t ? *t : TableReader(empty, solver.section, context, top.line());
-    spec.solver_settings[solver.name] = solver.read(section, spec);
-    section.finish();
+    const bool runs = spec.runs(solver.name);
+    std::any settings =
+        read_section(top, solver.section, runs, fmt::format("solver '{}'", solver.name), solver.read, spec, context);
+    if (runs && settings.has_value()) spec.solver_settings[solver.name] = std::move(settings);
   }
 }
 

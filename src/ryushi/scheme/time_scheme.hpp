@@ -41,7 +41,7 @@ class TimeScheme {
 /// clock (ctx.time, ctx.step). Returns dt. For tests and benchmarks that drive one scheme.
 template <int dim>
 Real step_alone(TimeScheme<dim>& s, Context<dim>& ctx, Real fixed_step, Real end_time) {
-  const Real dt = next_time_step(s.stable_time_step(ctx), fixed_step, ctx.time, end_time);
+  const Real dt = next_time_step(s.stable_time_step(ctx), fixed_step, ctx.time, end_time, "step_alone");
   NoExchange<dim> none;
   s.step(ctx, dt, none);
   ctx.time += dt;

@@ -52,14 +52,6 @@ std::vector<Real> SolidMaterials::densities(const ParticleStore<dim>& store) con
 }
 
 template <int dim>
-std::vector<bool> SolidMaterials::in_system(const ParticleStore<dim>& store) const {
-  const auto c = of_particles(store);
-  std::vector<bool> out(c.size());
-  for (std::size_t k = 0; k < c.size(); ++k) out[k] = c[k] != nullptr;
-  return out;
-}
-
-template <int dim>
 std::set<int> SolidMaterials::bodies_present(const ParticleStore<dim>& store) const {
   const auto c = of_particles(store);
   const auto& body = store.template get<field::Body>();
@@ -75,8 +67,6 @@ template std::vector<const ElasticConstants*> SolidMaterials::of_particles<2>(co
 template std::vector<const ElasticConstants*> SolidMaterials::of_particles<3>(const ParticleStore<3>&) const;
 template std::vector<Real> SolidMaterials::densities<2>(const ParticleStore<2>&) const;
 template std::vector<Real> SolidMaterials::densities<3>(const ParticleStore<3>&) const;
-template std::vector<bool> SolidMaterials::in_system<2>(const ParticleStore<2>&) const;
-template std::vector<bool> SolidMaterials::in_system<3>(const ParticleStore<3>&) const;
 template std::set<int> SolidMaterials::bodies_present<2>(const ParticleStore<2>&) const;
 template std::set<int> SolidMaterials::bodies_present<3>(const ParticleStore<3>&) const;
 

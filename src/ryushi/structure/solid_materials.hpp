@@ -22,13 +22,18 @@ struct SolidMaterials {
   /// The density of each local particle now (0 for particles that are not solid).
   template <int dim>
   std::vector<Real> densities(const ParticleStore<dim>& store) const;
-  /// Whether each local particle is solid (an unknown of the system).
-  template <int dim>
-  std::vector<bool> in_system(const ParticleStore<dim>& store) const;
   /// The ids of the solid bodies that have particles.
   template <int dim>
   std::set<int> bodies_present(const ParticleStore<dim>& store) const;
 };
+
+/// Whether each particle of `material` (SolidMaterials::of_particles) is solid: an unknown of
+/// the system.
+inline std::vector<bool> in_system(const std::vector<const ElasticConstants*>& material) {
+  std::vector<bool> out(material.size());
+  for (std::size_t k = 0; k < material.size(); ++k) out[k] = material[k] != nullptr;
+  return out;
+}
 
 /// The materials of the case's solid bodies. InputError naming the body when its material is
 /// not "elastic"; naming `solver` when the case has no solid body.

@@ -27,6 +27,12 @@ std::vector<Index> number_unknowns(const std::vector<bool>& in_system) {
 
 namespace {
 
+/// The factors the rows of a particle are scaled by, so every row of the system is of order
+/// one: a momentum row (a force per volume) by re^2/(2 mu), a traction row (a traction) by
+/// re/(2 mu). Also what external_load_rhs multiplies a load by.
+Real momentum_row_scale(Real re, Real mu) { return re * re / (2 * mu); }
+Real traction_row_scale(Real re, Real mu) { return re / (2 * mu); }
+
 constexpr Real full_neighbourhood_tolerance = 1e-8;  ///< |m_i| re / n_i below: a lattice interior
 constexpr Real surface_cone_cosine = 0.5;            ///< no bond within 60 degrees of n: surface
 constexpr Real shell_factor = 1.5;                   ///< nearest shell: bonds < 1.5 x the shortest
@@ -197,9 +203,8 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     const auto& lr = local[static_cast<std::size_t>(k)];
     const auto ii = static_cast<std::size_t>(sys.particle_of[static_cast<std::size_t>(k)]);
     sys.row_kind[static_cast<std::size_t>(k)] = lr.row;
-    // What the rows below multiply a traction (traction rows) or a force per volume by.
-    sys.load_scale[static_cast<std::size_t>(k)] =
-        lr.row == SolidRow::traction ? lr.re / (2 * in.mu[ii]) : lr.re * lr.re / (2 * in.mu[ii]);
+    sys.load_scale[static_cast<std::size_t>(k)] = lr.row == SolidRow::traction ? traction_row_scale(lr.re, in.mu[ii])
+                                                                               : momentum_row_scale(lr.re, in.mu[ii]);
     sys.prescribed[static_cast<std::size_t>(k)] = in.fixed.empty() ? 0 : in.fixed[ii];
   }
 
@@ -219,8 +224,8 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     const Real mu = in.mu[ii], lambda = in.lambda[ii];
     // Momentum rows as -(div sigma) = f (positive diagonal, like the traction rows: what the AMG
     // backends need), scaled by re^2/(2 mu).
-    const Real scale = -lr.re * lr.re / (2 * mu);
-    const Real tscale = lr.re / (2 * mu);          // traction rows
+    const Real scale = -momentum_row_scale(lr.re, mu);
+    const Real tscale = traction_row_scale(lr.re, mu);  // traction rows
     const std::uint8_t fixed = in.fixed.empty() ? 0 : in.fixed[ii];
     const Real cm = 2 * Real(dim) / in.n0 * scale;
     auto free = [&](int a) { return !(fixed & (1u << a)); };

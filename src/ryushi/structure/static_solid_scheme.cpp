@@ -163,9 +163,8 @@ std::span<const Vec<dim>> StaticSolidScheme<dim>::reference_positions(const sche
 template <int dim>
 void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   auto& store = ctx.particles;
-  const Index n = store.local_count();
   const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
-  const std::vector<bool> in_system = materials_.in_system(store);
+  const std::vector<bool> solid = in_system(material);
   const std::set<int> solid_bodies = materials_.bodies_present(store);
   if (solid_bodies.empty())
     throw InputError(fmt::format("{}: key 'simulation.solver': 'static_solid' needs at least one body of kind 'solid'", spec_.file));
@@ -174,8 +173,8 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   // 1. Bonds of the reference configuration (solid_bonds.hpp).
   ctx.update_neighbors();
   re_ = ctx.laplacian.re;
-  const std::vector<Real> radius = particle_radii<dim>(store, in_system, re_, ctx.l0, spec_.file);
-  bonds_ = solid_bonds<dim>(ctx, in_system, radius);
+  const std::vector<Real> radius = particle_radii<dim>(store, solid, re_, ctx.l0, spec_.file);
+  bonds_ = solid_bonds<dim>(ctx, solid, radius);
 
   // 2. Loads and constraints; every solid body must be held (solid_boundary.hpp).
   const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
@@ -183,7 +182,7 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   symmetry_ = loads.symmetry;
 
   // 3. Assembly (solid_system.hpp).
-  const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, in_system, material, loads, radius, settings_);
+  const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_);
   system_ = assemble_solid_system<dim>(in);
   stats_["assembly_seconds"] = assembly.seconds();
 
@@ -207,12 +206,10 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   // The system's block -> particle map and the bonds follow the particles when a scheme
   // reorders them (the fluid does, every few steps).
   ctx.on_reorder([this](std::span<const Index> order) {
+    const auto index = neighbors::new_indices(order, bonds_.particle_count());  // the count before
     bonds_.reorder(order);
-    const auto index = neighbors::new_indices(order, bonds_particle_count_);
     for (auto& p : system_.particle_of) p = index[static_cast<std::size_t>(p)];
-    bonds_particle_count_ = static_cast<Index>(order.size());
   });
-  bonds_particle_count_ = n;
 
   stats_["unknowns"] = static_cast<double>(system_.matrix.rows());
   stats_["non_zeros"] = static_cast<double>(system_.matrix.nonZeros());
@@ -275,9 +272,9 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx) {
     else for (int c = 0; c < 3; ++c) rot[i][c] = v[o + B::rotation(c)];
     div[i] = v[o + B::divergence];
   }
-  const std::vector<bool> in_system = materials_.in_system(store);
-  const std::vector<Real> radius = particle_radii<dim>(store, in_system, re_, ctx.l0, spec_.file);
-  recover_stress<dim>(store, reference_positions(ctx), bonds_, materials_.of_particles(store), re_, radius, symmetry_);
+  const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
+  const std::vector<Real> radius = particle_radii<dim>(store, in_system(material), re_, ctx.l0, spec_.file);
+  recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
 
   const linsolve::SolveReport& report = solved.report;
   // The set-up (factorisation, hierarchy) happened once, before the first solve.

@@ -71,7 +71,6 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   SolidMaterials materials_;
   Real re_ = 0;                       ///< bond radius, m
   neighbors::BondList<dim> bonds_;    ///< follows the particles (Context::on_reorder)
-  Index bonds_particle_count_ = 0;    ///< particles the bond list and system_.particle_of index
   std::vector<SymmetryPlane> symmetry_;
   SolidSystem system_;                ///< assembled once; its particle_of follows the particles
   std::unique_ptr<SolidSolver<dim>> solver_;  ///< set up once (factorisation, hierarchy)
