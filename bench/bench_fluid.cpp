@@ -120,7 +120,7 @@ int run(long fluid, const std::string& case_file, const Options& kv) {
   if (kv.count("setup_reuse")) params.solver.amg_setup_reuse = std::stoi(get("setup_reuse", ""));
   if (kv.count("reorder_interval")) params.reorder_interval = std::stoi(get("reorder_interval", ""));
   fluid::MpsFluidScheme<dim> scheme(params);
-  scheme.initialize(ctx);
+  ryushi::scheme::start(scheme, ctx);
   const double init_s = std::chrono::duration<double>(Clock::now() - t_init).count();
   auto advance = [&] { scheme::step_alone<dim>(scheme, ctx, params.fixed_time_step, params.end_time); };
   for (int s = 0; s < warmup; ++s) advance();

@@ -80,6 +80,7 @@ int run_case(const std::string& case_file, const std::string& out_dir, int threa
 int check_case(const std::string& case_file, const std::vector<std::string>& overrides) {
   const auto spec = ryushi::cases::read_case(case_file, overrides);
   auto sim = ryushi::cases::make_simulation(spec);
+  sim->prepare();
   std::cout << fmt::format("{}: ok ({}D, solver '{}', {} bodies, {} particles)\n", case_file, sim->dimension(),
                            spec.solver_label(), spec.bodies.size(), sim->particle_count())
             << sim->describe();

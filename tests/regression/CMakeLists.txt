@@ -42,5 +42,27 @@ ryushi_error_test(missing_file "no_such_case.toml" check ${bad}/no_such_case.tom
 ryushi_error_test(bad_override "--set" check ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set simulation.dimension.x=1)
 ryushi_error_test(unknown_solver "simulation.solver" check ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set simulation.solver=magic)
 
+# What run refuses before its first step, check refuses too (hostile input, issue 19).
+ryushi_error_test(solid_cg "key 'static_solid.linear_solver': 'cg_jacobi' needs a symmetric" check ${bad}/solid_cg.toml)
+ryushi_error_test(output_field "key 'output.fields': no field 'pressure' in this run" check ${bad}/output_field.toml)
+ryushi_error_test(picture_field "key 'output.picture_field': no field 'pressure'" check ${bad}/picture_field.toml)
+ryushi_error_test(probe_field "probe 'tip': no field 'velocity' in this run" check ${bad}/probe_field.toml)
+ryushi_error_test(empty_region "boundary 'pull': its region selects no solid particle" check ${bad}/empty_region.toml)
+ryushi_error_test(under_held "body 'bar' is not held.*free to translate along y;" check ${bad}/under_held.toml)
+ryushi_error_test(free_floating "free to translate along x, translate along y, rotate about the point \\(0.5, 0.2\\)" check ${bad}/free_floating.toml)
+ryushi_error_test(one_point_held "free to rotate about the point \\(0.05, 0.05\\)" check ${bad}/one_point_held.toml)
+ryushi_error_test(name_parent "key 'simulation.name': '../escaped' must be one file name" check ${bad}/name_parent.toml)
+ryushi_error_test(name_absolute "key 'simulation.name': '/tmp/escaped' must be one file name" check ${bad}/name_absolute.toml)
+ryushi_error_test(name_dot "key 'simulation.name': '.' must be one file name" check ${bad}/name_dot.toml)
+ryushi_error_test(name_long "key 'simulation.name': must be at most 200 characters" check ${bad}/name_long.toml)
+ryushi_error_test(radius_huge "key 'mps.re_laplacian': must be at most 8" check ${bad}/radius_huge.toml)
+ryushi_error_test(radius_overflow "key 'mps.re_laplacian': must be at most 8.*1e\\+300" check ${bad}/radius_overflow.toml)
+ryushi_error_test(duplicate_particle "body 'bar': particles 13 at \\(0.35, 0.15\\) and 40 at \\(0.35, 0.15\\) are 0 m apart" check ${bad}/duplicate_particle.toml)
+ryushi_error_test(csv_kind "csv_kind.csv:19: kind 'fluid' does not fit the body's kind 'solid'" check ${bad}/csv_kind.toml)
+file(GLOB bad_cases ${bad}/*.toml)
+add_test(NAME regression.check_agrees_with_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_agrees.sh $<TARGET_FILE:ryushi> ${CMAKE_CURRENT_BINARY_DIR}/agree ${bad_cases})
+set_tests_properties(regression.check_agrees_with_run PROPERTIES LABELS "regression")
+
 add_test(NAME regression.version COMMAND $<TARGET_FILE:ryushi> --version)
 set_tests_properties(regression.version PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION "ryushi [0-9]+\\.[0-9]+\\.[0-9]+")

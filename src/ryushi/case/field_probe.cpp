@@ -45,7 +45,7 @@ FieldProbe<dim>::FieldProbe(const io::ProbeSpec& spec, const std::map<std::strin
 }
 
 template <int dim>
-double FieldProbe<dim>::sample(const ParticleStore<dim>& particles) const {
+const FieldArray& FieldProbe<dim>::find_field(const ParticleStore<dim>& particles) const {
   const FieldArray* field = nullptr;
   for (const FieldArray* f : particles.fields())
     if (f->label() == field_) field = f;
@@ -58,6 +58,12 @@ double FieldProbe<dim>::sample(const ParticleStore<dim>& particles) const {
   if (component_ >= field->components())
     throw InputError(fmt::format("{}: probe '{}': key 'component': field '{}' has {} component(s)", source_.where(),
                                  name_, field_, field->components()));
+  return *field;
+}
+
+template <int dim>
+double FieldProbe<dim>::sample(const ParticleStore<dim>& particles) const {
+  const FieldArray* field = &find_field(particles);
   const auto selected = region_.select(particles);
   double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (Index i : selected) {

@@ -24,12 +24,16 @@ class FieldProbe final : public scheme::Probe<dim> {
       : FieldProbe(spec, setup.body_ids, 1e-9 * setup.l0) {}
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"value"}; }
+  /// The field and component exist in the run (InputError naming the probe and the fields there are).
+  void prepare(const scheme::Context<dim>& ctx) override { find_field(ctx.particles); }
   std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {sample(ctx.particles)}; }
   /// The statistic now; NaN for mean/min/max over an empty selection. Throws InputError naming
   /// the probe if the field does not exist in the store.
   double sample(const ParticleStore<dim>& particles) const;
 
  private:
+  const FieldArray& find_field(const ParticleStore<dim>& particles) const;
+
   std::string name_;
   std::string field_;
   int component_ = -1;  ///< -1: the magnitude of a vector field

@@ -1,7 +1,9 @@
 #include "ryushi/case/particle_run.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <iostream>
 #include <limits>
 
@@ -12,6 +14,7 @@
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/geometry/region.hpp"
 #include "ryushi/io/csv_series.hpp"
+#include "ryushi/io/output_folder.hpp"
 #include "ryushi/io/pvd_collection.hpp"
 #include "ryushi/io/vtu_writer.hpp"
 #include "ryushi/scheme/time_step.hpp"
@@ -72,13 +75,47 @@ std::string ParticleRun<dim>::describe() const {
 }
 
 template <int dim>
+void ParticleRun<dim>::check_output_fields() const {
+  std::vector<std::string> have;
+  for (const FieldArray* f : ctx_.particles.fields()) have.emplace_back(f->label());
+  const auto exists = [&](const std::string& name) { return std::find(have.begin(), have.end(), name) != have.end(); };
+  const auto& o = spec_.output;
+  for (const auto& name : o.fields)
+    if (!exists(name))
+      throw InputError(fmt::format("{}: key 'output.fields': no field '{}' in this run (fields: {})", spec_.file, name,
+                                   fmt::join(have, ", ")));
+  if (!o.picture) return;
+  if (!exists(o.picture_field))
+    throw InputError(fmt::format("{}: key 'output.picture_field': no field '{}' in this run (fields: {})", spec_.file,
+                                 o.picture_field, fmt::join(have, ", ")));
+  if (!o.fields.empty() && std::find(o.fields.begin(), o.fields.end(), o.picture_field) == o.fields.end())
+    throw InputError(fmt::format("{}: key 'output.picture_field': field '{}' is not among output.fields, so the "
+                                 "snapshots do not hold it", spec_.file, o.picture_field));
+}
+
+template <int dim>
+void ParticleRun<dim>::prepare() {
+  if (prepared_) return;
+  for (auto& s : schemes_.schemes) s->prepare(ctx_);
+  for (auto& c : schemes_.couplings) c->prepare(ctx_);
+  for (auto& p : probes_) p->prepare(ctx_);
+  check_output_fields();
+  prepared_ = true;
+}
+
+template <int dim>
 RunResult ParticleRun<dim>::run(const RunOptions& options) {
+  prepare();
   namespace fs = std::filesystem;
   std::ostream& log = options.log ? *options.log : std::cerr;
   const auto& sim = spec_.simulation;
   const std::string name = sim.name.empty() ? "case" : sim.name;
   const fs::path out = options.output_dir;
   std::error_code ec;
+  const io::ClearedOutput cleared = io::clear_earlier_output(out, name);
+  if (cleared.total() > 0 && options.progress)
+    log << fmt::format("ryushi: cleared the earlier output of '{}' from {}: {} snapshots, {} probe files, {} others\n",
+                       name, out.string(), cleared.snapshots, cleared.probes, cleared.others);
   fs::create_directories(out / "snapshots", ec);
   if (ec) throw Error(fmt::format("cannot create output directory '{}': {}", out.string(), ec.message()));
   if (!spec_.probes.empty()) fs::create_directories(out / "probes", ec);

@@ -24,6 +24,7 @@ class ParticleRun final : public Simulation {
   int dimension() const override { return dim; }
   long particle_count() const override { return ctx_.particles.local_count(); }
   std::string describe() const override;
+  void prepare() override;
   RunResult run(const RunOptions& options) override;
 
   const scheme::Context<dim>& context() const { return ctx_; }
@@ -32,6 +33,8 @@ class ParticleRun final : public Simulation {
   /// The step from now: the fixed step, or the smallest limit of the transient schemes, landing
   /// on end_time (scheme::next_time_step).
   Real next_time_step() const;
+  /// output.fields and output.picture_field name fields of the run (InputError naming the key).
+  void check_output_fields() const;
   /// Every scheme's and coupling's statistics; a key two of them report is kept as SOLVER.key.
   std::map<std::string, double> statistics() const;
 
@@ -40,6 +43,7 @@ class ParticleRun final : public Simulation {
   scheme::Context<dim> ctx_;
   SchemeSet<dim> schemes_;
   bool transient_ = false;  ///< some scheme marches in time
+  bool prepared_ = false;
   std::vector<std::unique_ptr<scheme::Probe<dim>>> probes_;
 };
 

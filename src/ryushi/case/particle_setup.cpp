@@ -52,21 +52,46 @@ void check_domain(const io::CaseSpec& spec, const ParticleStore<dim>& store) {
   }
 }
 
+/// Particles of two bodies closer than half a particle spacing (one body inside the other),
+/// and particles of one body closer than coincident_fraction of their spacing (a CSV row twice,
+/// fill rules that overlap): InputError naming both.
 template <int dim>
 void check_overlaps(const io::CaseSpec& spec, const ParticleStore<dim>& store) {
   const Real l0 = spec.simulation.particle_spacing;
-  const auto overlaps = geometry::find_overlaps(store, 0.5 * l0);
-  if (overlaps.empty()) return;
-  const auto& o = overlaps.front();
+  const auto pairs = geometry::find_overlaps(store, 0.5 * l0, true);
+  if (pairs.empty()) return;
   const auto& x = store.template get<field::Position>();
   const auto& body = store.template get<field::Body>();
-  const auto& a = spec.bodies[static_cast<std::size_t>(body[o.i])];
-  const auto& b = spec.bodies[static_cast<std::size_t>(body[o.j])];
+  const auto& id = store.template get<field::Id>();
+  const auto spacing = [&](Index i) {
+    return store.template has<field::Spacing>() ? store.template get<field::Spacing>()[static_cast<std::size_t>(i)] : l0;
+  };
+  const auto body_of = [&](Index i) -> const io::BodySpec& { return spec.bodies[static_cast<std::size_t>(body[i])]; };
+  std::size_t across = 0;
+  const geometry::Overlap* first_across = nullptr;
+  for (const auto& o : pairs) {
+    if (body[o.i] != body[o.j]) {
+      if (!first_across) first_across = &o;
+      ++across;
+      continue;
+    }
+    const Real h = std::min(spacing(o.i), spacing(o.j));
+    if (o.distance >= coincident_fraction * h) continue;
+    const auto& b = body_of(o.i);
+    throw InputError(fmt::format(
+        "{}: body '{}': particles {} at {} and {} at {} are {:.3g} m apart, closer than {} of their spacing "
+        "{:.3g} m (a particle given twice: a repeated CSV row, or fill rules that overlap)",
+        b.source.where(), b.name, id[o.i], format_point<dim>(x[o.i]), id[o.j], format_point<dim>(x[o.j]), o.distance,
+        coincident_fraction, h));
+  }
+  if (!first_across) return;
+  const auto& o = *first_across;
+  const auto& a = body_of(o.i);
+  const auto& b = body_of(o.j);
   throw InputError(fmt::format(
       "{}: bodies '{}' and '{}' overlap: {} pairs of particles closer than half a particle spacing, "
       "e.g. {} and {} ({:.3g} m apart); move one body or open its wall",
-      b.source.where(), a.name, b.name, overlaps.size(), format_point<dim>(x[o.i]),
-      format_point<dim>(x[o.j]), o.distance));
+      b.source.where(), a.name, b.name, across, format_point<dim>(x[o.i]), format_point<dim>(x[o.j]), o.distance));
 }
 
 template <int dim>

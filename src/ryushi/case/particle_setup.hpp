@@ -37,8 +37,14 @@ Real neighbor_radius(const io::CaseSpec& spec);
 template <int dim>
 scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> particles);
 
+/// Two particles of one body closer than this fraction of their spacing (the smaller of the
+/// two) coincide: no generated arrangement comes so close (a square lattice's nearest pair is
+/// 1 spacing, a hexagonal one's 1.07-1.12).
+inline constexpr Real coincident_fraction = 0.25;
+
 /// Throws InputError naming the body (and file/line) when bodies overlap (two particles of
-/// different bodies closer than half a spacing), a particle lies outside the domain, or a body
+/// different bodies closer than half a spacing), two particles of one body coincide (closer
+/// than coincident_fraction of their spacing), a particle lies outside the domain, or a body
 /// generates no particle.
 template <int dim>
 ParticleSetup<dim> build_particles(const io::CaseSpec& spec);

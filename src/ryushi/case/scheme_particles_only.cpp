@@ -6,9 +6,15 @@
 namespace ryushi::cases {
 
 template <int dim>
+void ParticlesOnlyScheme<dim>::prepare(scheme::Context<dim>& ctx) {
+  ctx.particles.template add<field::NumberDensity>();
+  ctx.particles.template add<field::FreeSurface>();
+}
+
+template <int dim>
 void ParticlesOnlyScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   ctx.update_neighbors();
-  auto& n = ctx.particles.template add<field::NumberDensity>();
+  auto& n = ctx.particles.template get<field::NumberDensity>();
   operators::number_density<dim>(ctx.positions(), ctx.neighbors, ctx.number_density.re,
                                  std::span<Real>(n.data(), static_cast<std::size_t>(ctx.particles.local_count())));
   const auto& lattice = ctx.number_density.lattice;

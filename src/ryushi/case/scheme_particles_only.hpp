@@ -13,6 +13,8 @@ class ParticlesOnlyScheme final : public scheme::TimeScheme<dim> {
  public:
   explicit ParticlesOnlyScheme(const io::CaseSpec& spec)
       : beta_(spec.mps.surface_threshold), neighbor_beta_(spec.mps.surface_neighbor_threshold) {}
+  /// The fields it writes: number density, free surface.
+  void prepare(scheme::Context<dim>& ctx) override;
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
   void step(scheme::Context<dim>&, Real, scheme::Exchange<dim>&) override {}

@@ -1,7 +1,8 @@
 #pragma once
 // Simulation: the non-template face of a run. make_simulation(spec) switches on the case's
 // dimension once and builds everything (particles, scheme, probes), so `ryushi check` catches
-// every input error before a run starts; run() then marches and writes the output.
+// the input errors of the case; prepare() those that need the built particles (regions,
+// fields, the solids held); run() then marches and writes the output.
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -34,6 +35,9 @@ class Simulation {
   virtual long particle_count() const = 0;
   /// One line per body: name, kind and particle counts.
   virtual std::string describe() const = 0;
+  /// Every input check a run makes before its first step (each scheme's, coupling's and
+  /// probe's prepare(), the output fields); `ryushi check` ends here. Once; run() calls it.
+  virtual void prepare() = 0;
   virtual RunResult run(const RunOptions& options) = 0;
 };
 

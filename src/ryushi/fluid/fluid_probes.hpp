@@ -39,6 +39,7 @@ class PressureProbe final : public scheme::Probe<dim> {
   PressureProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override { return {"pressure"}; }
+  void prepare(const scheme::Context<dim>& ctx) override { scheme::require_pressure<dim>(ctx.particles, source_, name_); }
   std::vector<double> sample(const scheme::Context<dim>& ctx) override { return {pressure(ctx.particles)}; }
   /// Mean pressure (Pa) around the point; NaN when no particle is within the radius. Throws
   /// InputError naming the probe when the store has no pressure field.

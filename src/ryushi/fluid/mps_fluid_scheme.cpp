@@ -84,12 +84,19 @@ MpsFluidScheme<dim>::MpsFluidScheme(MpsFluidParams<dim> params, std::vector<Wall
       motions_(std::move(motions)) {}
 
 template <int dim>
-void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
-  ctx.particles.template add<field::Velocity>();
-  ctx.particles.template add<field::Pressure>();
-  ctx.particles.template add<field::NumberDensity>();
-  attach_wall_motions<dim>(ctx.particles, motions_, ctx.time);
+void MpsFluidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
+  auto& store = ctx.particles;
+  store.template add<field::Velocity>();
+  store.template add<field::Pressure>();
+  store.template add<field::NumberDensity>();
+  store.template add<field::FreeSurface>();
+  store.template add<field::PressureCarrier>();
+  attach_wall_motions<dim>(store, motions_, ctx.time);
   if (params_.remove_fluid_outside_domain) let_fluid_leave_domain<dim>(ctx);
+}
+
+template <int dim>
+void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   const auto& kind = ctx.particles.template get<field::ParticleKind>();
   fluid_initial_ = static_cast<Index>(std::count(kind.begin(), kind.begin() + ctx.particles.local_count(), Kind::fluid));
   refresh_neighbors(ctx);

@@ -55,6 +55,9 @@ class MpsFluidScheme final : public scheme::TimeScheme<dim> {
   /// From settings gathered and adjusted by the caller (benchmarks, tests), with the wall
   /// motions (wall_motions(spec)) if any.
   explicit MpsFluidScheme(MpsFluidParams<dim> params, std::vector<WallMotion<dim>> motions = {});
+  /// The fields it writes, the wall motions' particles (a motion's region that selects none is
+  /// an InputError), the domain rule.
+  void prepare(scheme::Context<dim>& ctx) override;
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return true; }
   Real stable_time_step(const scheme::Context<dim>& ctx) const override;

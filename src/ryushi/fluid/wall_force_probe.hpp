@@ -21,6 +21,7 @@ class WallForceProbe final : public scheme::Probe<dim> {
   WallForceProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override;
+  void prepare(const scheme::Context<dim>& ctx) override { scheme::require_pressure<dim>(ctx.particles, source_, name_); }
   std::vector<double> sample(const scheme::Context<dim>& ctx) override;
   /// The force now (reads field::Pressure; InputError naming the probe when it is absent).
   Vec<dim> force(const scheme::Context<dim>& ctx);

@@ -53,7 +53,7 @@ std::vector<std::uint8_t> FluidSolidCoupling<dim>::coupled(const scheme::Context
 }
 
 template <int dim>
-void FluidSolidCoupling<dim>::initialize(scheme::Context<dim>& ctx) {
+void FluidSolidCoupling<dim>::prepare(scheme::Context<dim>& ctx) {
   auto& store = ctx.particles;
   store.template add<field::ExternalForce>();
   if (!settings_.two_way) return;
@@ -61,7 +61,11 @@ void FluidSolidCoupling<dim>::initialize(scheme::Context<dim>& ctx) {
   const auto& x = store.template get<field::Position>();
   for (std::size_t k = 0; k < reference.size(); ++k) reference[k] = x[k];
   store.template add<field::CouplingResidual>();
-  move_solids(ctx, 0, true);
+}
+
+template <int dim>
+void FluidSolidCoupling<dim>::initialize(scheme::Context<dim>& ctx) {
+  if (settings_.two_way) move_solids(ctx, 0, true);
 }
 
 template <int dim>

@@ -70,6 +70,9 @@ class FluidSolidCoupling final : public scheme::Coupling<dim> {
   explicit FluidSolidCoupling(const io::CaseSpec& spec);
   /// field::ExternalForce (zero), and with two_way field::ReferencePosition and the solid's
   /// first displacement applied.
+  /// The fields it writes: the external force, and for two_way the reference positions (the
+  /// particles' now) and the residual.
+  void prepare(scheme::Context<dim>& ctx) override;
   void initialize(scheme::Context<dim>& ctx) override;
   void exchange(scheme::ExchangePoint point, scheme::Context<dim>& ctx, Real dt) override;
   /// fluid_force_x/y(/z): the total load of the last exchange (N, N/m in 2D); wet_solid_particles;

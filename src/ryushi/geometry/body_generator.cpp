@@ -146,7 +146,7 @@ ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing
     }
   } else {
     try {
-      out = read_particle_csv<dim>(body.csv_file, l0);
+      out = read_particle_csv<dim>(body.csv_file, l0, body.kind);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{} (csv_file of {})", e.what(), where));
     }

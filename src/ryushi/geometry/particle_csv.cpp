@@ -99,8 +99,10 @@ class CsvReader {
 
 }  // namespace
 
+bool kind_fits_body(Kind row, Kind body) { return row == body || row == Kind::wall || row == Kind::dummy; }
+
 template <int dim>
-ParticleBatch<dim> read_particle_csv(const std::string& path, Real default_spacing) {
+ParticleBatch<dim> read_particle_csv(const std::string& path, Real default_spacing, std::optional<Kind> body_kind) {
   CsvReader reader(path);
   std::ifstream in(path);
   if (!in) reader.fail("cannot open particle file");
@@ -127,6 +129,10 @@ ParticleBatch<dim> read_particle_csv(const std::string& path, Real default_spaci
     if (!kind)
       reader.fail(
           fmt::format("unknown kind '{}' (expected fluid, wall, dummy, solid, thin_wall)", kind_name));
+    if (body_kind && !kind_fits_body(*kind, *body_kind))
+      reader.fail(fmt::format("kind '{}' does not fit the body's kind '{}': a {} row takes the body's material, so "
+                              "its body must be of kind {} (wall and dummy rows fit any body)", kind_name,
+                              to_string(*body_kind), kind_name, kind_name));
     if (columns->body >= 0) {
       const std::string_view b = cells[static_cast<std::size_t>(columns->body)];
       long id = 0;
@@ -166,8 +172,8 @@ void write_particle_csv(const std::string& path, const ParticleStore<dim>& store
   if (!out) throw Error(fmt::format("{}: write failed", path));
 }
 
-template ParticleBatch<2> read_particle_csv<2>(const std::string&, Real);
-template ParticleBatch<3> read_particle_csv<3>(const std::string&, Real);
+template ParticleBatch<2> read_particle_csv<2>(const std::string&, Real, std::optional<Kind>);
+template ParticleBatch<3> read_particle_csv<3>(const std::string&, Real, std::optional<Kind>);
 template void write_particle_csv<2>(const std::string&, const ParticleStore<2>&);
 template void write_particle_csv<3>(const std::string&, const ParticleStore<3>&);
 

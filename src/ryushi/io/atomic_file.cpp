@@ -16,13 +16,12 @@ namespace {
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
-/// A fresh name in the target's directory: hidden, and unique per process and call, so two
-/// writers (threads or processes) never share a temporary.
+/// A fresh name in the target's directory: hidden, unique per process and call (two writers,
+/// threads or processes, never share a temporary), and short whatever the target's name, so
+/// that only the target's own name meets the file system's limit.
 std::filesystem::path temporary_for(const std::filesystem::path& path) {
   static std::atomic<unsigned long> counter{0};
-  std::string name = ".";
-  name += path.filename().string();
-  name += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  const std::string name = ".ryushi-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1)) + ".tmp";
   return path.parent_path() / name;
 }
 

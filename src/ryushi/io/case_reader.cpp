@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,14 +17,32 @@
 #include "ryushi/io/case_schema.hpp"
 #include "ryushi/io/case_shape_reader.hpp"
 #include "ryushi/io/toml_table_reader.hpp"
+#include "ryushi/kernels/lattice_constants.hpp"
 
 namespace ryushi::io {
+
+std::string output_name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > max_output_name_length)
+    return fmt::format("must be at most {} characters (got {})", max_output_name_length, name.size());
+  const auto allowed = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+  };
+  const bool alnum_first = std::isalnum(static_cast<unsigned char>(name.front())) != 0;
+  if (!alnum_first || !std::all_of(name.begin(), name.end(), allowed))
+    return fmt::format("'{}' must be one file name of letters, digits, '_', '-' and '.', starting with a letter or "
+                       "digit (it names the output files; -o chooses their folder)", name);
+  return "";
+}
 
 namespace {
 
 SimulationSpec read_simulation(TableReader& t, const std::string& default_name, const CaseSchema& schema) {
   SimulationSpec s;
   s.name = t.optional<std::string>("name", default_name);
+  if (const std::string why = output_name_problem(s.name); !why.empty())
+    t.check(false, "name", t.has("name") ? why
+        : fmt::format("unset, and the case file's name '{}' cannot name the output ({}): set simulation.name", s.name, why));
   s.dimension = t.required<int>("dimension");
   t.check(s.dimension == 2 || s.dimension == 3, "dimension",
           fmt::format("must be 2 or 3 (got {})", s.dimension));
@@ -60,6 +79,9 @@ MpsSpec read_mps(TableReader& t) {
   auto radius = [&](const char* key, Real fallback) {
     const Real r = t.optional_quantity(key, dims::none, fallback);
     t.check(r > 1, key, fmt::format("must be > 1 (in units of particle_spacing; got {})", r));
+    t.check(r <= kernels::max_radius_over_l0, key,
+            fmt::format("must be at most {} (in units of particle_spacing; got {}): the cost per particle grows as "
+                        "(re/l0)^dim, and MPS schemes use 2.1-4", kernels::max_radius_over_l0, r));
     return r;
   };
   m.re_number_density = radius("re_number_density", m.re_number_density);
@@ -273,7 +295,14 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
   }
   const int d = spec.simulation.dimension;
   if (auto t = top.optional_table("mps")) spec.mps = read_mps(*t);
-  if (auto t = top.optional_table("output")) spec.output = read_output(*t);
+  if (auto t = top.optional_table("output")) {
+    spec.output = read_output(*t);
+    const auto& o = spec.output;
+    t->check(o.interval == 0 || spec.simulation.end_time / o.interval <= max_snapshots, "interval",
+             fmt::format("{} s gives {:.3g} snapshots over simulation.end_time = {} s, more than {}: each writes "
+                         "every particle", o.interval, spec.simulation.end_time / o.interval, spec.simulation.end_time,
+                         max_snapshots));
+  }
   read_coupling(top, spec, schema, context);
   read_solver_sections(top, spec, schema, context);
   if (auto t = top.optional_table("materials"))

@@ -32,6 +32,8 @@ requires SpaceDimension<dim> LatticeConstants lattice_constants(Real re_over_l0,
     throw InputError(fmt::format(
         "kernels::lattice_constants: re/l0 = {} leaves no neighbours on the lattice (needs > 1)",
         re_over_l0));
+  if (!(re_over_l0 <= max_radius_over_l0))
+    throw InputError(fmt::format("kernels::lattice_constants: re/l0 = {} exceeds {}", re_over_l0, max_radius_over_l0));
   if (!(l0 > 0))
     throw InputError(fmt::format("kernels::lattice_constants: spacing l0 = {} must be > 0", l0));
 

@@ -52,8 +52,13 @@ struct LatticeConstants {
   int neighbours;
 };
 
+/// The largest radius a case may give, in units of l0. The cost of a step grows as (re/l0)^dim
+/// per particle: 8 l0 holds ~200 neighbours in 2D and ~2100 in 3D, more than any MPS scheme
+/// uses (2.1-4 l0), and keeps every lattice index of these sums far inside an int.
+inline constexpr Real max_radius_over_l0 = 8;
+
 /// Constants of the dim-dimensional lattice of `packing` (l0^dim per particle) for the radius
-/// re = re_over_l0 * l0. Throws InputError if re_over_l0 <= 1 or there are no neighbours
+/// re = re_over_l0 * l0. Throws InputError if re_over_l0 <= 1 or > max_radius_over_l0, or there are no neighbours
 /// within re (hexagonal: re_over_l0 <= 1.0746 in 2D, 1.1225 in 3D), or l0 <= 0.
 template <int dim>
 requires SpaceDimension<dim> LatticeConstants lattice_constants(Real re_over_l0, Real l0 = 1,

@@ -54,6 +54,8 @@ std::vector<std::string> builtin_solver_names() {
   return r.names();
 }
 
+bool needs_symmetric_matrix(const std::string& name) { return name.rfind("cg_", 0) == 0; }
+
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverParams& params) {
   SolverRegistry r;
   register_builtin_solvers(r);

@@ -51,6 +51,10 @@ void register_builtin_solvers(SolverRegistry& registry);
 /// Names of the built-in backends.
 std::vector<std::string> builtin_solver_names();
 
+/// Whether the built-in backend `name` solves symmetric positive definite matrices only (the
+/// conjugate-gradient ones, cg_*).
+bool needs_symmetric_matrix(const std::string& name);
+
 /// The built-in backend params.type, configured with params.
 std::unique_ptr<LinearSolver> make_linear_solver(const SolverParams& params);
 

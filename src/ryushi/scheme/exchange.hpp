@@ -41,6 +41,9 @@ template <int dim>
 class Coupling {
  public:
   virtual ~Coupling() = default;
+  /// After every scheme's prepare(): the coupling's input checks and the fields it writes
+  /// (TimeScheme::prepare).
+  virtual void prepare(Context<dim>&) {}
   /// After every scheme's initialize().
   virtual void initialize(Context<dim>&) {}
   virtual void exchange(ExchangePoint point, Context<dim>& ctx, Real dt) = 0;

@@ -28,6 +28,9 @@ class Probe {
  public:
   virtual ~Probe() = default;
   virtual const std::string& name() const = 0;
+  /// After every scheme's prepare(), before the first sample: the probe's input checks that
+  /// need the run's particles and fields (a field name looked up).
+  virtual void prepare(const Context<dim>&) {}
   /// Column names after "time".
   virtual std::vector<std::string> columns() const = 0;
   /// One value per column, now.

@@ -22,7 +22,12 @@ template <int dim>
 class TimeScheme {
  public:
   virtual ~TimeScheme() = default;
-  /// Called once after the particles are built and before the first snapshot.
+  /// Every check of the input that needs the built particles (regions resolved, names looked
+  /// up, the linear solver fit for the system, the bodies held), and the fields the scheme
+  /// writes added to the store, so that the output's field names can be checked. Cheap: no
+  /// solve, no step. `ryushi check` stops after it; a run calls it once, before initialize().
+  virtual void prepare(Context<dim>&) {}
+  /// Called once after prepare() and before the first snapshot (the static solve, a settled start).
   virtual void initialize(Context<dim>& ctx) = 0;
   /// False for schemes without a time march (a static solve, particle generation only).
   virtual bool transient() const = 0;
@@ -35,6 +40,13 @@ class TimeScheme {
   /// Solver statistics for the run summary (iterations, residuals, ...).
   virtual std::map<std::string, double> statistics() const { return {}; }
 };
+
+/// prepare() and initialize(), as a run does them: for tests and benchmarks that drive one scheme.
+template <int dim>
+void start(TimeScheme<dim>& s, Context<dim>& ctx) {
+  s.prepare(ctx);
+  s.initialize(ctx);
+}
 
 /// One step of `s` alone (no other scheme, nothing to exchange), as a run of it would take:
 /// dt = next_time_step(its stable step, fixed_step, ctx.time, end_time), the step, then the

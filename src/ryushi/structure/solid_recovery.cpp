@@ -58,6 +58,27 @@ Real von_mises(const Tensor<3>& s) {
 }
 
 template <int dim>
+void add_recovered_fields(ParticleStore<dim>& store) {
+  using namespace structure::field;
+  store.template add<StrainXX>();
+  store.template add<StrainYY>();
+  store.template add<StrainXY>();
+  store.template add<StressXX>();
+  store.template add<StressYY>();
+  store.template add<StressZZ>();
+  store.template add<StressXY>();
+  if constexpr (dim == 3) {
+    store.template add<StrainZZ>();
+    store.template add<StrainYZ>();
+    store.template add<StrainXZ>();
+    store.template add<StressYZ>();
+    store.template add<StressXZ>();
+  }
+  store.template add<VonMises>();
+  store.template add<DeformedPosition>();
+}
+
+template <int dim>
 void recover_stress(ParticleStore<dim>& store, std::span<const Vec<dim>> x, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,
                     std::span<const Real> radius, std::span<const SymmetryPlane> symmetry) {
@@ -65,23 +86,24 @@ void recover_stress(ParticleStore<dim>& store, std::span<const Vec<dim>> x, cons
   const auto& us = store.template get<ryushi::field::Displacement>();
   const auto& position = store.template get<ryushi::field::Position>();
   std::span<const Vec<dim>> u(us.data(), us.size());
-  auto& exx = store.template add<StrainXX>();
-  auto& eyy = store.template add<StrainYY>();
-  auto& exy = store.template add<StrainXY>();
-  auto& sxx = store.template add<StressXX>();
-  auto& syy = store.template add<StressYY>();
-  auto& szz = store.template add<StressZZ>();
-  auto& sxy = store.template add<StressXY>();
+  add_recovered_fields(store);
+  auto& exx = store.template get<StrainXX>();
+  auto& eyy = store.template get<StrainYY>();
+  auto& exy = store.template get<StrainXY>();
+  auto& sxx = store.template get<StressXX>();
+  auto& syy = store.template get<StressYY>();
+  auto& szz = store.template get<StressZZ>();
+  auto& sxy = store.template get<StressXY>();
   Real* ezz = nullptr; Real* eyz = nullptr; Real* exz = nullptr; Real* syz = nullptr; Real* sxz = nullptr;
   if constexpr (dim == 3) {
-    ezz = store.template add<StrainZZ>().data();
-    eyz = store.template add<StrainYZ>().data();
-    exz = store.template add<StrainXZ>().data();
-    syz = store.template add<StressYZ>().data();
-    sxz = store.template add<StressXZ>().data();
+    ezz = store.template get<StrainZZ>().data();
+    eyz = store.template get<StrainYZ>().data();
+    exz = store.template get<StrainXZ>().data();
+    syz = store.template get<StressYZ>().data();
+    sxz = store.template get<StressXZ>().data();
   }
-  auto& vm = store.template add<VonMises>();
-  auto& deformed = store.template add<DeformedPosition>();
+  auto& vm = store.template get<VonMises>();
+  auto& deformed = store.template get<DeformedPosition>();
   parallel_for(store.local_count(), [&](Index i) {
     const auto k = static_cast<std::size_t>(i);
     deformed[k] = position[k];
@@ -109,6 +131,8 @@ template Tensor<3> displacement_gradient<3>(Index, std::span<const Vec<3>>, std:
                                             std::span<const SymmetryPlane>);
 template Tensor<3> hooke_stress<2>(const Tensor<2>&, const ElasticConstants&);
 template Tensor<3> hooke_stress<3>(const Tensor<3>&, const ElasticConstants&);
+template void add_recovered_fields<2>(ParticleStore<2>&);
+template void add_recovered_fields<3>(ParticleStore<3>&);
 template void recover_stress<2>(ParticleStore<2>&, std::span<const Vec<2>>, const neighbors::BondList<2>&,
                                 const std::vector<const ElasticConstants*>&, Real, std::span<const Real>,
                                 std::span<const SymmetryPlane>);

@@ -42,6 +42,10 @@ Real von_mises(const Tensor<3>& stress);
 /// DeformedPosition fields (structure/solid_fields.hpp) of the particles with material[i]
 /// non-null, from the Displacement field and the reference positions x (those the bonds were
 /// made at); others get zero (deformed position = their position).
+/// Adds the fields recover_stress writes (strain, stress, von Mises stress, deformed position).
+template <int dim>
+void add_recovered_fields(ParticleStore<dim>& store);
+
 template <int dim>
 void recover_stress(ParticleStore<dim>& store, std::span<const Vec<dim>> x, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,

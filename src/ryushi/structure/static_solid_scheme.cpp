@@ -1,6 +1,7 @@
 #include "ryushi/structure/static_solid_scheme.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <set>
@@ -13,6 +14,7 @@
 #include "ryushi/structure/solid_bonds.hpp"
 #include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/solid_fields.hpp"
+#include "ryushi/structure/rigid_modes.hpp"
 #include "ryushi/structure/solid_recovery.hpp"
 #include "ryushi/structure/solid_solve.hpp"
 #include "ryushi/structure/solid_system.hpp"
@@ -24,18 +26,24 @@ const char* const singular_hint =
     " (a singular system usually means a body is not held against rigid motion: prescribe enough displacement "
     "components to stop every translation and rotation)";
 
-/// InputError naming the first solid body of `bodies` no prescribed displacement holds.
+/// InputError naming the first solid body of `bodies` that its prescribed displacements and
+/// symmetry planes leave free to move rigidly, and the free motions (rigid_modes.hpp).
 template <int dim>
 void require_held(const io::CaseSpec& spec, const ParticleStore<dim>& store, const SolidLoads<dim>& loads,
                   const std::set<int>& bodies) {
   const auto& body = store.template get<ryushi::field::Body>();
+  const auto x = store.template get<ryushi::field::Position>();
   for (const int b : bodies) {
-    bool held = false;
-    for (std::size_t i = 0; i < loads.fixed.size() && !held; ++i) held = body[i] == b && loads.fixed[i] != 0;
-    if (!held)
-      throw InputError(fmt::format("{}: body '{}' is not held against rigid motion: prescribe a "
-                                   "displacement on some of its particles ([boundary.NAME] type = "
-                                   "\"displacement\")", spec.file, spec.bodies[static_cast<std::size_t>(b)].name));
+    std::vector<Index> particles;
+    for (std::size_t i = 0; i < loads.fixed.size(); ++i)
+      if (body[i] == b) particles.push_back(static_cast<Index>(i));
+    const auto free = free_rigid_motions<dim>(std::span<const Vec<dim>>(x.data(), x.size()), loads.fixed, particles);
+    if (free.empty()) continue;
+    throw InputError(fmt::format(
+        "{}: body '{}' is not held against rigid motion: its prescribed displacements{} leave it free to {}; "
+        "prescribe more displacement components ([boundary.NAME] type = \"displacement\")",
+        spec.file, spec.bodies[static_cast<std::size_t>(b)].name, loads.symmetry.empty() ? "" : " and symmetry planes",
+        fmt::join(free, ", ")));
   }
 }
 
@@ -161,13 +169,44 @@ std::span<const Vec<dim>> StaticSolidScheme<dim>::reference_positions(const sche
 }
 
 template <int dim>
+std::set<int> StaticSolidScheme<dim>::solid_bodies(const scheme::Context<dim>& ctx) const {
+  std::set<int> bodies = materials_.bodies_present(ctx.particles);
+  if (bodies.empty())
+    throw InputError(fmt::format("{}: key 'simulation.solver': 'static_solid' needs at least one body of kind 'solid'", spec_.file));
+  return bodies;
+}
+
+template <int dim>
+void StaticSolidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
+  auto& store = ctx.particles;
+  const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
+  const std::set<int> bodies = solid_bodies(ctx);
+  const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
+  require_held<dim>(spec_, store, loads, bodies);
+  const linsolve::SolverParams params = solver_params<dim>(spec_, settings_, bodies);
+  if (linsolve::needs_symmetric_matrix(params.type))
+    throw InputError(fmt::format(
+        "{}: key 'static_solid.linear_solver': '{}' needs a symmetric positive definite matrix, and the solid's "
+        "system is not symmetric; use sparse_lu, umfpack, bicgstab_ilut, gmres_ilut, gmres_amg or bicgstab_amg",
+        spec_.file, params.type));
+  // An unknown backend, or one this build lacks, is an InputError here.
+  const bool takes_preconditioner = linsolve::make_linear_solver(params)->accepts_preconditioner_matrix();
+  if (settings_.amg_preconditioner == AmgPreconditioner::springs && settings_.surface == SurfaceTreatment::traction &&
+      !takes_preconditioner)
+    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"springs\" needs an AMG linear_solver "
+                                 "(gmres_amg, bicgstab_amg), got '{}'", spec_.file, params.type));
+  store.template add<ryushi::field::Displacement>();
+  store.template add<ryushi::field::Rotation>();
+  store.template add<ryushi::field::Divergence>();
+  add_recovered_fields<dim>(store);
+}
+
+template <int dim>
 void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   auto& store = ctx.particles;
   const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
   const std::vector<bool> solid = in_system(material);
-  const std::set<int> solid_bodies = materials_.bodies_present(store);
-  if (solid_bodies.empty())
-    throw InputError(fmt::format("{}: key 'simulation.solver': 'static_solid' needs at least one body of kind 'solid'", spec_.file));
+  const std::set<int> bodies = solid_bodies(ctx);
   Stopwatch assembly;
 
   // 1. Bonds of the reference configuration (solid_bonds.hpp).
@@ -176,9 +215,8 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   const std::vector<Real> radius = particle_radii<dim>(store, solid, re_, ctx.l0, spec_.file);
   bonds_ = solid_bonds<dim>(ctx, solid, radius);
 
-  // 2. Loads and constraints; every solid body must be held (solid_boundary.hpp).
+  // 2. Loads and constraints (solid_boundary.hpp; prepare() found every body held).
   const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
-  require_held<dim>(spec_, store, loads, solid_bodies);
   symmetry_ = loads.symmetry;
 
   // 3. Assembly (solid_system.hpp).
@@ -189,12 +227,9 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   // 4. The solver, set up once for every solve to come (solid_solve.hpp); its AMG hierarchy
   // from the springs system of the same bodies where the traction rows would make the V-cycle
   // diverge (3D, re < 3 l0).
-  const linsolve::SolverParams params = solver_params<dim>(spec_, settings_, solid_bodies);
-  const AmgPreconditioner choice = settings_.amg_preconditioner;
-  const bool springs_preconditioner = use_springs_preconditioner(dim, re_ / ctx.l0, in.surface, choice, params);
-  if (choice == AmgPreconditioner::springs && in.surface == SurfaceTreatment::traction && !springs_preconditioner)
-    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"springs\" needs an AMG linear_solver "
-                                 "(gmres_amg, bicgstab_amg), got '{}'", spec_.file, params.type));
+  const linsolve::SolverParams params = solver_params<dim>(spec_, settings_, bodies);
+  const bool springs_preconditioner =
+      use_springs_preconditioner(dim, re_ / ctx.l0, in.surface, settings_.amg_preconditioner, params);
   solver_.reset();
   try {
     solver_ = std::make_unique<SolidSolver<dim>>(system_, params, settings_.eliminate,

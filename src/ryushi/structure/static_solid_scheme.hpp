@@ -13,6 +13,7 @@
 // statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual,
 // preconditioner_seconds and preconditioner_non_zeros (the springs system; 0 without it).
 #include <memory>
+#include <set>
 
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/io/enum_names.hpp"
@@ -51,6 +52,9 @@ template <int dim>
 class StaticSolidScheme final : public scheme::TimeScheme<dim> {
  public:
   explicit StaticSolidScheme(const io::CaseSpec& spec);
+  /// The input checks: a solid body, the boundaries' regions, every body held against rigid
+  /// motion (rigid_modes.hpp), a linear solver for a non-symmetric matrix; the fields it writes.
+  void prepare(scheme::Context<dim>& ctx) override;
   /// Stages 1-4 and the first solve (5-6).
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return false; }
@@ -60,6 +64,8 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::map<std::string, double> statistics() const override { return stats_; }
 
  private:
+  /// The solid bodies in the store (InputError if none).
+  std::set<int> solid_bodies(const scheme::Context<dim>& ctx) const;
   /// 5. the solve with the external forces; 6. u, R, D and the recovered fields.
   void solve(scheme::Context<dim>& ctx);
   /// The positions the bonds and system were built at: field::ReferencePosition where

@@ -253,7 +253,7 @@ TEST(MpsFluidScheme, SpatialReorderingMovesEveryFieldWithItsParticle) {
     params.end_time = 1;
     params.reorder_interval = reorder_interval;
     MpsFluidScheme<2> scheme(params);
-    scheme.initialize(ctx);
+    ryushi::scheme::start(scheme, ctx);
     for (int s = 0; s < 20; ++s) scheme::step_alone<2>(scheme, ctx, params.fixed_time_step, params.end_time);
     return ctx;
   };

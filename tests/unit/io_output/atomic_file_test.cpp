@@ -43,13 +43,21 @@ TEST(AtomicFile, TargetKeepsOldContentWhileTheNewIsWritten) {
     EXPECT_EQ(read_all(dir / "t.txt"), "old");
     const auto names = dir.listing();
     ASSERT_EQ(names.size(), 2u);
-    EXPECT_EQ(names[0].rfind(".t.txt.tmp.", 0), 0u) << names[0];
+    EXPECT_EQ(names[0].rfind(".ryushi-", 0), 0u) << names[0];
     EXPECT_EQ(test::fs::file_size(dir / names[0]), 1u << 20);
     checked = true;
   });
   EXPECT_TRUE(checked);
   EXPECT_EQ(read_all(dir / "t.txt"), std::string(1 << 20, 'n'));
   EXPECT_EQ(dir.listing(), std::vector<std::string>{"t.txt"});
+}
+
+TEST(AtomicFile, TheTemporaryNameDoesNotLimitTheTargetName) {
+  ScratchDir dir;
+  const std::string longest(255, 'n');  // NAME_MAX on Linux file systems
+  write_text_atomically(dir / longest, "x");
+  EXPECT_EQ(read_all(dir / longest), "x");
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{longest});
 }
 
 TEST(AtomicFile, ThrowingWriterKeepsOldFileAndRemovesTemporary) {

@@ -63,14 +63,14 @@ TEST(ExternalLoad, AForcePerParticleIsTheTractionItSpreads) {
     const auto with_traction = cases::parse_case(beam(surface, shear), "a.toml");
     auto a = cases::make_context<2>(with_traction, cases::build_particles<2>(with_traction).particles);
     StaticSolidScheme<2> by_traction(with_traction);
-    by_traction.initialize(a);
+    ryushi::scheme::start(by_traction, a);
     const auto expected = displacement_of(a);
 
     // The same load as forces F = t l0 on the same particles, solved by a step.
     const auto plain = cases::parse_case(beam(surface, ""), "b.toml");
     auto b = cases::make_context<2>(plain, cases::build_particles<2>(plain).particles);
     StaticSolidScheme<2> by_force(plain);
-    by_force.initialize(b);
+    ryushi::scheme::start(by_force, b);
     auto& force = b.particles.add<field::ExternalForce>();
     const auto& x = b.particles.get<field::Position>();
     Index loaded = 0;

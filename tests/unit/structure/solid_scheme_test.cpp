@@ -74,19 +74,24 @@ region = { shape = { type = "rectangle", min = [-0.1, -0.1], max = [0.1, 0.7] } 
   }
 }
 
-TEST(StaticSolidScheme, PartlyHeldBodyIsASingularSystemError) {
-  // u_x = 0 on the left face only: the body may still translate in y.
+TEST(StaticSolidScheme, PartlyHeldBodyIsAnInputErrorNamingTheFreeMotionWhateverTheSolver) {
+  // u_x = 0 on the left face only: the body may still translate in y. A direct solver would
+  // find the system singular; an iterative one would return an arbitrary translation.
   const std::string bc = R"(
 [boundary.left]
 type = "displacement"
 components = "x"
 region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65] } }
-)";
-  try {
-    run_case(block_case(bc), "partly_held");
-    FAIL() << "expected SolverError";
-  } catch (const SolverError& e) {
-    EXPECT_NE(std::string(e.what()).find("rigid motion"), std::string::npos) << e.what();
+)" + pull_right;
+  for (const std::string solver : {"sparse_lu", "bicgstab_ilut", "gmres_ilut"}) {
+    try {
+      run_case(block_case(bc) + "[static_solid]\nlinear_solver = \"" + solver + "\"\n", "partly_held");
+      ADD_FAILURE() << solver << ": expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("body 'block' is not held against rigid motion: its prescribed "
+                                           "displacements leave it free to translate along y;"),
+                std::string::npos) << solver << ": " << e.what();
+    }
   }
 }
 
