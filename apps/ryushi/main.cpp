@@ -2,7 +2,8 @@
 //   ryushi run CASE [-o DIR] [--threads N] [--set key=value]... [--quiet]
 //   ryushi check CASE [--set key=value]...
 //   ryushi --version
-// Any error ends with a one-line message on stderr and a non-zero exit code.
+// Any error ends with a one-line message on stderr and a non-zero exit code; SIGINT/SIGTERM end
+// a run after its current step with summary.json "status": "interrupted" and exit code 130/143.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
+#include "ryushi/core/interrupt.hpp"
 #include "ryushi/core/parallel.hpp"
 
 namespace fs = std::filesystem;
@@ -59,6 +61,10 @@ int run_case(const std::string& case_file, const std::string& out_dir, int threa
   options.progress = !quiet;
   options.terminal = isatty(STDERR_FILENO) != 0;
   const auto result = sim->run(options);
+  if (result.signal != 0) {
+    if (!quiet) std::cout << "Run summary:     " << fs::absolute(result.summary_file).string() << " (interrupted)\n";
+    return 128 + result.signal;
+  }
 
   bool picture = false;
   const fs::path png = out / (name + ".png");
@@ -84,6 +90,7 @@ int check_case(const std::string& case_file, const std::vector<std::string>& ove
   std::cout << fmt::format("{}: ok ({}D, solver '{}', {} bodies, {} particles)\n", case_file, sim->dimension(),
                            spec.solver_label(), spec.bodies.size(), sim->particle_count())
             << sim->describe();
+  for (const auto& w : sim->warnings()) std::cout << "warning: " << w << "\n";
   return 0;
 }
 
@@ -116,6 +123,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+  ryushi::install_interrupt_handlers();
   try {
     if (*run) return run_case(case_file, out_dir, threads, overrides, quiet);
     if (*check) return check_case(case_file, overrides);

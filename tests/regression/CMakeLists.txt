@@ -59,6 +59,22 @@ ryushi_error_test(radius_huge "key 'mps.re_laplacian': must be at most 8" check 
 ryushi_error_test(radius_overflow "key 'mps.re_laplacian': must be at most 8.*1e\\+300" check ${bad}/radius_overflow.toml)
 ryushi_error_test(duplicate_particle "body 'bar': particles 13 at \\(0.35, 0.15\\) and 40 at \\(0.35, 0.15\\) are 0 m apart" check ${bad}/duplicate_particle.toml)
 ryushi_error_test(csv_kind "csv_kind.csv:19: kind 'fluid' does not fit the body's kind 'solid'" check ${bad}/csv_kind.toml)
+ryushi_error_test(blow_up "step [0-9]+ \\(t = .*\\): particle [0-9]+ of body 'water' at .* moves at .* m/s, faster than 47.7 m/s \\(20 times the case's speed scale\\): the run has blown up" run ${bad}/blow_up.toml -q -o ${CMAKE_CURRENT_BINARY_DIR}/blow_up)
+add_test(NAME regression.warning.fixed_time_step COMMAND $<TARGET_FILE:ryushi> check ${bad}/blow_up.toml)
+set_tests_properties(regression.warning.fixed_time_step PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION
+                     "warning: simulation.time_step = 0.01 s exceeds the stable estimate 0.000838 s of mps_fluid: Courant number 0.2 at 2.39 m/s")
+# SIGINT and SIGTERM: the run stops after its step, summary.json says "interrupted", exit 130/143.
+foreach(sig INT TERM)
+  if(sig STREQUAL "INT")
+    set(code 130)
+  else()
+    set(code 143)
+  endif()
+  add_test(NAME regression.interrupt.${sig}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${sig} ${code} $<TARGET_FILE:ryushi>
+                   ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupt_${sig})
+  set_tests_properties(regression.interrupt.${sig} PROPERTIES LABELS "regression")
+endforeach()
 file(GLOB bad_cases ${bad}/*.toml)
 add_test(NAME regression.check_agrees_with_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_agrees.sh $<TARGET_FILE:ryushi> ${CMAKE_CURRENT_BINARY_DIR}/agree ${bad_cases})

@@ -5,18 +5,21 @@
 
 #include <algorithm>
 #include <iostream>
+#include <cmath>
 #include <limits>
 
 #include "ryushi/case/probe_registry.hpp"
 #include "ryushi/case/progress.hpp"
 #include "ryushi/case/scheme_registry.hpp"
 #include "ryushi/core/check_finite.hpp"
+#include "ryushi/core/interrupt.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/geometry/region.hpp"
 #include "ryushi/io/csv_series.hpp"
 #include "ryushi/io/output_folder.hpp"
 #include "ryushi/io/pvd_collection.hpp"
 #include "ryushi/io/vtu_writer.hpp"
+#include "ryushi/neighbors/domain_box.hpp"
 #include "ryushi/scheme/time_step.hpp"
 
 namespace ryushi::cases {
@@ -35,10 +38,15 @@ ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec, const Registry& registry
 }
 
 template <int dim>
-Real ParticleRun<dim>::next_time_step() const {
+Real ParticleRun<dim>::stable_limit() const {
   Real limit = std::numeric_limits<Real>::infinity();
   for (const auto& s : schemes_.schemes)
     if (s->transient()) limit = std::min(limit, s->stable_time_step(ctx_));
+  return limit;
+}
+
+template <int dim>
+Real ParticleRun<dim>::next_time_step(Real limit) const {
   const auto& sim = spec_.simulation;
   return scheme::next_time_step(limit, sim.time_step, ctx_.time, sim.end_time, spec_.solver_label());
 }
@@ -94,13 +102,75 @@ void ParticleRun<dim>::check_output_fields() const {
 }
 
 template <int dim>
+void ParticleRun<dim>::check_fixed_time_step() {
+  const Real fixed = spec_.simulation.time_step;
+  if (!(fixed > 0)) return;
+  for (std::size_t k = 0; k < schemes_.schemes.size(); ++k) {
+    const auto [estimate, why] = schemes_.schemes[k]->expected_stable_time_step(ctx_);
+    if (fixed > estimate)
+      warnings_.push_back(fmt::format("simulation.time_step = {:.4g} s exceeds the stable estimate {:.3g} s of {}: the "
+                                      "run may blow up; a step of {:.3g} s or less is safer",
+                                      fixed, estimate, why, estimate));
+  }
+}
+
+template <int dim>
 void ParticleRun<dim>::prepare() {
   if (prepared_) return;
   for (auto& s : schemes_.schemes) s->prepare(ctx_);
   for (auto& c : schemes_.couplings) c->prepare(ctx_);
   for (auto& p : probes_) p->prepare(ctx_);
   check_output_fields();
+  check_fixed_time_step();
   prepared_ = true;
+}
+
+template <int dim>
+Real ParticleRun<dim>::blow_up_speed() const {
+  if (spec_.simulation.max_speed) return *spec_.simulation.max_speed;
+  Real scale = 0;
+  for (const auto& s : schemes_.schemes) scale = std::max(scale, s->speed_scale(ctx_));
+  if (ctx_.particles.template has<field::Velocity>()) {
+    const auto& u = ctx_.particles.template get<field::Velocity>();
+    scale = std::max(scale, parallel_max(ctx_.particles.local_count(), Real{0},
+                                         [&](Index i) { return u[static_cast<std::size_t>(i)].norm(); }));
+  }
+  return scale > 0 ? blow_up_speed_factor * scale : std::numeric_limits<Real>::infinity();
+}
+
+template <int dim>
+void ParticleRun<dim>::check_blow_up(Real limit, Real dt, Real dt0) const {
+  const bool too_short = std::isfinite(dt0) && dt < time_step_floor_fraction * dt0;
+  if (!ctx_.particles.template has<field::Velocity>()) {
+    if (too_short)
+      throw NumericalError(fmt::format("step {} (t = {:.6g} s): the time step {:.3g} s fell below {:g} of the first "
+                                       "one ({:.3g} s): the run has most likely blown up",
+                                       ctx_.step, ctx_.time, dt, time_step_floor_fraction, dt0));
+    return;
+  }
+  const auto& u = ctx_.particles.template get<field::Velocity>();
+  const Index n = ctx_.particles.local_count();
+  // The fastest particle (the first of equals, so the message does not depend on the threads).
+  const Real fastest = parallel_max(n, Real{0}, [&](Index i) { return u[static_cast<std::size_t>(i)].norm(); });
+  if (!too_short && !(fastest > limit)) return;
+  Index k = 0;
+  while (k < n && u[static_cast<std::size_t>(k)].norm() != fastest) ++k;
+  if (k == n) k = 0;
+  const auto i = static_cast<std::size_t>(k);
+  const auto& body = spec_.bodies[static_cast<std::size_t>(ctx_.particles.template get<field::Body>()[i])];
+  const std::string particle = fmt::format(
+      "particle {} of body '{}' at {} moves at {:.3g} m/s", ctx_.particles.template get<field::Id>()[i], body.name,
+      neighbors::format_point<dim>(ctx_.positions()[i]), fastest);
+  if (too_short)
+    throw NumericalError(fmt::format("step {} (t = {:.6g} s): the time step {:.3g} s fell below {:g} of the first "
+                                     "one ({:.3g} s); {}: the run has most likely blown up",
+                                     ctx_.step, ctx_.time, dt, time_step_floor_fraction, dt0, particle));
+  throw NumericalError(fmt::format(
+      "step {} (t = {:.6g} s): {}, faster than {:.3g} m/s ({}): the run has blown up; try a smaller "
+      "simulation.time_step (or Courant number), or raise simulation.max_speed if such speeds are real",
+      ctx_.step, ctx_.time, particle, limit,
+      spec_.simulation.max_speed ? "simulation.max_speed"
+                                 : fmt::format("{:g} times the case's speed scale", blow_up_speed_factor)));
 }
 
 template <int dim>
@@ -159,6 +229,10 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     couplings.push_back(c.get());
   }
   scheme::CouplingExchange<dim> exchange(couplings);
+  if (options.progress)
+    for (const auto& w : warnings_) log << "ryushi: warning: " << w << "\n";
+  const Real speed_limit = blow_up_speed();
+  Real first_limit = 0;
   write_output();
   if (!probes_with_snapshots) sample_probes();
   if (transient_) {
@@ -168,10 +242,13 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     Real next_probe = probe_interval;
     bool probed = true;
     while (ctx_.time < sim.end_time - eps) {
-      const Real dt = next_time_step();
+      const Real limit = sim.time_step > 0 ? sim.time_step : stable_limit();
+      const Real dt = next_time_step(limit);
       for (auto& s : schemes_.schemes) s->step(ctx_, dt, exchange);
       ctx_.time += dt;
       ++ctx_.step;
+      if (ctx_.step == 1) first_limit = limit;
+      check_blow_up(speed_limit, limit, first_limit);
       written = false;
       if (ctx_.time >= next_output - eps) {
         write_output();
@@ -185,6 +262,7 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
         while (probe_interval > 0 && next_probe <= ctx_.time + eps) next_probe += probe_interval;
       }
       progress.update(ctx_.step, ctx_.time);
+      if (interrupt_signal() != 0) break;
     }
     if (!written) write_output();
     if (!probes_with_snapshots && !probed) sample_probes();
@@ -192,6 +270,12 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   }
 
   auto& s = result.summary;
+  result.signal = interrupt_signal();
+  if (result.signal != 0) {
+    s.status = "interrupted";
+    log << fmt::format("ryushi: interrupted (signal {}) at step {}, t = {:.6g} s of {:.6g} s; the output so far is "
+                       "complete\n", result.signal, ctx_.step, ctx_.time, sim.end_time);
+  }
   s.case_file = spec_.file;
   s.case_name = name;
   s.version = RYUSHI_VERSION;

@@ -17,6 +17,14 @@
 
 namespace ryushi::cases {
 
+/// Blow-up: a particle faster than simulation.max_speed, by default this factor times the
+/// case's speed scale (the largest of the schemes' speed_scale, e.g. the fluid's free-fall
+/// speed over its water's height, and the initial particle speeds), stops the run with a
+/// NumericalError naming the step and the particle, whatever the size of the domain.
+inline constexpr Real blow_up_speed_factor = 20;
+/// A time step below this fraction of the first one stops the run the same way.
+inline constexpr Real time_step_floor_fraction = 1e-6;
+
 template <int dim>
 class ParticleRun final : public Simulation {
  public:
@@ -25,14 +33,24 @@ class ParticleRun final : public Simulation {
   long particle_count() const override { return ctx_.particles.local_count(); }
   std::string describe() const override;
   void prepare() override;
+  std::vector<std::string> warnings() const override { return warnings_; }
   RunResult run(const RunOptions& options) override;
 
   const scheme::Context<dim>& context() const { return ctx_; }
 
  private:
-  /// The step from now: the fixed step, or the smallest limit of the transient schemes, landing
-  /// on end_time (scheme::next_time_step).
-  Real next_time_step() const;
+  /// The smallest stable_time_step of the transient schemes now.
+  Real stable_limit() const;
+  /// The step from now under `limit` (the fixed step, or stable_limit()), landing on end_time
+  /// (scheme::next_time_step).
+  Real next_time_step(Real limit) const;
+  /// A fixed simulation.time_step above a scheme's expected_stable_time_step: a warning.
+  void check_fixed_time_step();
+  /// The speed above which the run stops as blown up (+infinity: no scale).
+  Real blow_up_speed() const;
+  /// NumericalError naming the step and the fastest particle if it moves faster than
+  /// `limit`, or if the step's limit dt fell below time_step_floor_fraction of the first step's, dt0.
+  void check_blow_up(Real limit, Real dt, Real dt0) const;
   /// output.fields and output.picture_field name fields of the run (InputError naming the key).
   void check_output_fields() const;
   /// Every scheme's and coupling's statistics; a key two of them report is kept as SOLVER.key.
@@ -44,6 +62,7 @@ class ParticleRun final : public Simulation {
   SchemeSet<dim> schemes_;
   bool transient_ = false;  ///< some scheme marches in time
   bool prepared_ = false;
+  std::vector<std::string> warnings_;
   std::vector<std::unique_ptr<scheme::Probe<dim>>> probes_;
 };
 

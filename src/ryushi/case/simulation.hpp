@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ryushi/case/registry.hpp"
 #include "ryushi/io/case_spec.hpp"
@@ -26,6 +27,7 @@ struct RunResult {
   std::filesystem::path pvd;            ///< the ParaView time series
   std::filesystem::path last_snapshot;  ///< the last VTU written
   std::filesystem::path summary_file;   ///< summary.json
+  int signal = 0;                       ///< SIGINT/SIGTERM that stopped the run early (core/interrupt.hpp), or 0
 };
 
 class Simulation {
@@ -38,6 +40,9 @@ class Simulation {
   /// Every input check a run makes before its first step (each scheme's, coupling's and
   /// probe's prepare(), the output fields); `ryushi check` ends here. Once; run() calls it.
   virtual void prepare() = 0;
+  /// What prepare() found doubtful but not wrong (a fixed step above the stable estimate), one
+  /// line each: `check` prints them, `run` shows them before its first progress line.
+  virtual std::vector<std::string> warnings() const = 0;
   virtual RunResult run(const RunOptions& options) = 0;
 };
 

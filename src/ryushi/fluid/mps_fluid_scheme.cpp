@@ -123,6 +123,42 @@ Real MpsFluidScheme<dim>::stable_time_step(const scheme::Context<dim>& ctx) cons
 }
 
 template <int dim>
+Real MpsFluidScheme<dim>::speed_scale(const scheme::Context<dim>& ctx) const {
+  const Real g = params_.gravity.norm();
+  Real height = 0;
+  if (g > 0) {
+    const Vec<dim> down = params_.gravity / g;
+    const auto& kind = ctx.particles.template get<field::ParticleKind>();
+    const auto x = ctx.positions();
+    Real lo = std::numeric_limits<Real>::infinity(), hi = -lo;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (kind[k] == Kind::fluid) {
+        lo = std::min(lo, x[k].dot(down));
+        hi = std::max(hi, x[k].dot(down));
+      }
+    if (hi > lo) height = hi - lo;
+  }
+  return std::max(std::sqrt(2 * g * height), max_wall_speed<dim>(motions_));
+}
+
+template <int dim>
+std::pair<Real, std::string> MpsFluidScheme<dim>::expected_stable_time_step(const scheme::Context<dim>& ctx) const {
+  const Real speed = speed_scale(ctx);
+  Real dt = std::numeric_limits<Real>::infinity();
+  std::string why;
+  if (speed > 0) {
+    dt = params_.courant * ctx.l0 / speed;
+    why = fmt::format("mps_fluid: Courant number {:g} at {:.3g} m/s, the free-fall speed over the water's height "
+                      "and the walls' speed", params_.courant, speed);
+  }
+  if (params_.viscosity > 0 && params_.diffusion_number * ctx.l0 * ctx.l0 / params_.viscosity < dt) {
+    dt = params_.diffusion_number * ctx.l0 * ctx.l0 / params_.viscosity;
+    why = fmt::format("mps_fluid: diffusion number {:g} of the viscosity", params_.diffusion_number);
+  }
+  return {dt, why};
+}
+
+template <int dim>
 void MpsFluidScheme<dim>::step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) {
   const std::string when = fmt::format("step {} (t = {:.6g} s)", ctx.step + 1, ctx.time + dt);
   pressure_phase(ctx, dt, when, false);

@@ -61,6 +61,10 @@ class MpsFluidScheme final : public scheme::TimeScheme<dim> {
   void initialize(scheme::Context<dim>& ctx) override;
   bool transient() const override { return true; }
   Real stable_time_step(const scheme::Context<dim>& ctx) const override;
+  /// max(sqrt(2 |g| H), the walls' speed), H the extent of the fluid particles along gravity.
+  Real speed_scale(const scheme::Context<dim>& ctx) const override;
+  /// The Courant limit at speed_scale and the viscous limit (time_step.hpp).
+  std::pair<Real, std::string> expected_stable_time_step(const scheme::Context<dim>& ctx) const override;
   void step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) override;
   std::map<std::string, double> statistics() const override;
 

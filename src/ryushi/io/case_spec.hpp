@@ -148,6 +148,9 @@ struct SimulationSpec {
   /// removed before the run stops (more usually means the flow blew up)
   Real max_fluid_removed = 0.05;
   Point gravity;                 ///< m/s^2; default zero
+  /// m/s: a particle faster than this stops the run as blown up; unset: blow_up_speed_factor
+  /// times the case's own speed scale (case/particle_run.hpp)
+  std::optional<Real> max_speed;
 };
 
 struct CaseSpec {

@@ -46,6 +46,7 @@ std::string json_object(const Map& map, Value&& value) {
 
 std::string to_json(const RunSummary& s) {
   std::string out = "{\n";
+  out += "  \"status\": " + json_quote(s.status) + ",\n";
   out += "  \"case_file\": " + json_quote(s.case_file) + ",\n";
   out += "  \"case_name\": " + json_quote(s.case_name) + ",\n";
   out += "  \"version\": " + json_quote(s.version) + ",\n";

@@ -2,7 +2,7 @@
 // Run summary: one small JSON object written at the end of a run (summary.json), for scripts
 // and regression checks:
 //
-//   {"case_file": "...", "case_name": "...", "version": "0.1.0", "wall_time_s": 1.5,
+//   {"status": "done", "case_file": "...", "case_name": "...", "version": "0.1.0", "wall_time_s": 1.5,
 //    "simulated_time": 0.2, "steps": 400, "particles": 1234,
 //    "statistics": {"pressure_iterations_max": 87, ...}, "info": {"solver": "...", ...}}
 //
@@ -17,6 +17,8 @@
 namespace ryushi::io {
 
 struct RunSummary {
+  /// "done": the run reached its end; "interrupted": stopped by SIGINT/SIGTERM at simulated_time.
+  std::string status = "done";
   std::string case_file;
   std::string case_name;
   std::string version;

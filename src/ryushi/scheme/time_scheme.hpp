@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "ryushi/scheme/context.hpp"
 #include "ryushi/scheme/exchange.hpp"
@@ -34,6 +35,17 @@ class TimeScheme {
   /// The largest step this scheme's stability allows from the current state, s (+infinity:
   /// no limit, the default).
   virtual Real stable_time_step(const Context<dim>&) const { return std::numeric_limits<Real>::infinity(); }
+  /// The speed this scheme's particles can be expected to reach, m/s, after initialize() (the
+  /// fluid: sqrt(2 |g| H) over the height H of its water, its walls' speed); 0: no scale. The
+  /// run stops as blown up when a particle moves faster than simulation.max_speed (default
+  /// blow_up_speed_factor times the largest scale of its schemes and initial speeds).
+  virtual Real speed_scale(const Context<dim>&) const { return 0; }
+  /// The step this scheme stays stable at when its particles move at speed_scale (its limits
+  /// at that speed), for checking a fixed simulation.time_step; +infinity: no limit. With a
+  /// few words on where it comes from ("Courant 0.2 at 3.1 m/s").
+  virtual std::pair<Real, std::string> expected_stable_time_step(const Context<dim>&) const {
+    return {std::numeric_limits<Real>::infinity(), ""};
+  }
   /// One step from ctx.time to ctx.time + dt (a static scheme in a transient run: a new solve
   /// under the loads now), calling `exchange` at the scheme's exchange points.
   virtual void step(Context<dim>& ctx, Real dt, Exchange<dim>& exchange) = 0;
