@@ -25,10 +25,25 @@ class DomainError : public Error {
   using Error::Error;
 };
 
-/// A linear or nonlinear solver failed; names the system, iterations and residual.
+/// A linear or nonlinear solver failed; names the system, iterations and residual. Its cause
+/// lets the physics that built the system add the likely reasons in its own terms.
 class SolverError : public Error {
  public:
-  using Error::Error;
+  enum class Cause {
+    other,
+    not_converged,  ///< an iterative solve stopped at its iteration budget
+    singular,       ///< a zero row, a zero or tiny pivot, a failed factorisation
+    non_finite_rhs, ///< a NaN or infinity in the right-hand side, at row()
+  };
+  explicit SolverError(const std::string& message, Cause cause = Cause::other, long row = -1)
+      : Error(message), cause_(cause), row_(row) {}
+  Cause cause() const { return cause_; }
+  /// The row of a non_finite_rhs, else -1.
+  long row() const { return row_; }
+
+ private:
+  Cause cause_;
+  long row_;
 };
 
 /// A NaN or infinity appeared in a field; names the field and particle.

@@ -75,14 +75,16 @@ class DirectSolver final : public LinearSolver {
     lu_.compute(a_col_);
     if (lu_.info() != Eigen::Success)
       throw SolverError(fmt::format("{}: {}: the matrix ({} unknowns) is singular: {}", params_.system_name,
-                                    name_, A.rows(), describe_failure(lu_)));
+                                    name_, A.rows(), describe_failure(lu_)),
+                        SolverError::Cause::singular);
     pivot_ratio_ = lu_.pivot_ratio();
     const Real threshold = singular_pivot_ratio(static_cast<Index>(A.rows()));
     if (pivot_ratio_ < threshold)
       throw SolverError(
           fmt::format("{}: {}: the matrix ({} unknowns) is singular: smallest / largest pivot of its LU "
                       "factors {} < {}",
-                      params_.system_name, name_, A.rows(), format_sci(pivot_ratio_), format_sci(threshold)));
+                      params_.system_name, name_, A.rows(), format_sci(pivot_ratio_), format_sci(threshold)),
+          SolverError::Cause::singular);
     a_ = &A;
     has_operator_ = true;
     setup_seconds_ = t0.seconds();

@@ -174,7 +174,8 @@ class HypreAmgSolver final : public LinearSolver {
       release();
       throw SolverError(fmt::format("{}: {}: hypre failed to build the AMG preconditioner ({} unknowns, hypre "
                                     "error {}); the matrix may be singular",
-                                    params_.system_name, name_, n, err));
+                                    params_.system_name, name_, n, err),
+                        SolverError::Cause::singular);
     }
     a_ = &A;
     setup_seconds_ = t0.seconds();

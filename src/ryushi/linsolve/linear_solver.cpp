@@ -39,9 +39,11 @@ std::string format_sci(Real x) {
 
 void require_converged(const SolveReport& report, const std::string& system) {
   if (report.converged) return;
-  throw SolverError(fmt::format("{}: {} did not converge: {} iterations, relative residual {} > tolerance {}",
+  throw SolverError(fmt::format("{}: {} did not converge: it reached its iteration budget ({} iterations) with "
+                                "relative residual {} > tolerance {}",
                                 system, report.solver, report.iterations, format_sci(report.residual),
-                                format_sci(report.tolerance)));
+                                format_sci(report.tolerance)),
+                    SolverError::Cause::not_converged);
 }
 
 void check_operator(const SparseMatrix& A, const std::string& system, const std::string& solver) {
@@ -72,7 +74,8 @@ void check_operator(const SparseMatrix& A, const std::string& system, const std:
   for (Index i = 0; i < rows; ++i)
     if (!nonzero[static_cast<std::size_t>(i)])
       throw SolverError(
-          fmt::format("{}: {}: the matrix is singular: row {} (of {}) is zero", system, solver, i, A.rows()));
+          fmt::format("{}: {}: the matrix is singular: row {} (of {}) is zero", system, solver, i, A.rows()),
+          SolverError::Cause::singular);
 }
 
 void check_preconditioner_matrix(const SparseMatrix& A, const SparseMatrix& P, const std::string& system,
@@ -90,6 +93,10 @@ void check_rhs(const Vector& b, Index n, bool has_operator, const std::string& s
   if (b.size() != n)
     throw SolverError(fmt::format("{}: {}: right-hand side has {} entries, the matrix {} rows", system,
                                   solver, b.size(), n));
+  for (Index i = 0; i < n; ++i)
+    if (!std::isfinite(b[i]))
+      throw SolverError(fmt::format("{}: {}: the right-hand side has {} at row {} (of {})", system, solver, b[i], i, n),
+                        SolverError::Cause::non_finite_rhs, static_cast<long>(i));
 }
 
 SolveReport start_iterative_solve(const SparseMatrix* A, const Vector& b, Vector& x, const SolverParams& params,

@@ -8,6 +8,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/timer.hpp"
+#include "ryushi/neighbors/domain_box.hpp"
 #include "ryushi/neighbors/spatial_order.hpp"
 #include "ryushi/io/toml_table_reader.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
@@ -22,9 +23,19 @@
 namespace ryushi::structure {
 
 namespace {
-const char* const singular_hint =
-    " (a singular system usually means a body is not held against rigid motion: prescribe enough displacement "
-    "components to stop every translation and rotation)";
+/// The likely reasons of a failed solid solve, in the solid's terms, by the error's cause.
+SolverError with_reasons(const SolverError& e, const StaticSolidSettings& settings) {
+  using Cause = SolverError::Cause;
+  std::string reasons;
+  if (e.cause() == Cause::singular)
+    reasons = " (every body was held against rigid motion, checked before the solve; a singular matrix then "
+              "usually comes from, in order: a particle with too few solid neighbours within re, in a strip or spike "
+              "one particle wide or standing alone; particles nearly on top of each other; a Poisson ratio near 0.5)";
+  else if (e.cause() == Cause::not_converged)
+    reasons = fmt::format(" (static_solid.max_iterations = {}: raise it, or use a direct solver, sparse_lu or "
+                          "umfpack, or an AMG one, gmres_amg)", settings.solver.max_iterations);
+  return SolverError(std::string(e.what()) + reasons, e.cause(), e.row());
+}
 
 /// InputError naming the first solid body of `bodies` that its prescribed displacements and
 /// symmetry planes leave free to move rigidly, and the free motions (rigid_modes.hpp).
@@ -235,7 +246,7 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
     solver_ = std::make_unique<SolidSolver<dim>>(system_, params, settings_.eliminate,
                                                  springs_preconditioner ? &in : nullptr);
   } catch (const SolverError& e) {
-    throw SolverError(std::string(e.what()) + singular_hint);
+    throw with_reasons(e, settings_);
   }
 
   // The system's block -> particle map and the bonds follow the particles when a scheme
@@ -289,11 +300,12 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx) {
       stats_[fmt::format("external_load_on_supports_{}", "xyz"[a])] = held[a];
     }
   }
+  require_finite_loads(ctx, extra);
   SolidSolveResult solved;
   try {
     solved = solver_->solve(extra);
   } catch (const SolverError& e) {
-    throw SolverError(std::string(e.what()) + singular_hint);
+    throw with_reasons(e, settings_);
   }
   const DenseVector& v = solved.solution;
   auto& u = store.template add<ryushi::field::Displacement>();
@@ -324,6 +336,24 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx) {
   stats_["iterations"] = report.iterations;
   stats_["residual"] = report.residual;
   if (solves_ > 1) stats_["solves"] = static_cast<double>(solves_);
+}
+
+template <int dim>
+void StaticSolidScheme<dim>::require_finite_loads(const scheme::Context<dim>& ctx, const DenseVector& extra) const {
+  using B = SolidBlock<dim>;
+  for (Eigen::Index r = 0; r < system_.rhs.size(); ++r) {
+    const Real value = system_.rhs[r] + (extra.size() == system_.rhs.size() ? extra[r] : 0);
+    if (std::isfinite(value)) continue;
+    const auto block = static_cast<std::size_t>(r / B::size);
+    const auto i = static_cast<std::size_t>(system_.particle_of[block]);
+    const auto& store = ctx.particles;
+    throw NumericalError(fmt::format(
+        "static solid: the load on particle {} of body '{}' at {} is {}: a boundary's value or function, the "
+        "gravity, or a coupling's force (field external_force) is not finite there",
+        store.template get<ryushi::field::Id>()[i],
+        spec_.bodies[static_cast<std::size_t>(store.template get<ryushi::field::Body>()[i])].name,
+        neighbors::format_point<dim>(ctx.positions()[i]), value));
+  }
 }
 
 template class StaticSolidScheme<2>;

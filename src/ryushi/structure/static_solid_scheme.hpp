@@ -64,6 +64,9 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::map<std::string, double> statistics() const override { return stats_; }
 
  private:
+  /// NumericalError naming the particle whose load (the system's right-hand side plus `extra`)
+  /// is not finite.
+  void require_finite_loads(const scheme::Context<dim>& ctx, const DenseVector& extra) const;
   /// The solid bodies in the store (InputError if none).
   std::set<int> solid_bodies(const scheme::Context<dim>& ctx) const;
   /// 5. the solve with the external forces; 6. u, R, D and the recovered fields.

@@ -48,6 +48,7 @@ RunSummary example() {
 TEST(RunSummary, DocumentIsExact) {
   const std::string expected =
       "{\n"
+      "  \"status\": \"done\",\n"
       "  \"case_file\": \"cases/dam \\\"break\\\"/case.toml\",\n"
       "  \"case_name\": \"dam_break\",\n"
       "  \"version\": \"0.1.0\",\n"

@@ -127,8 +127,8 @@ TEST_P(Iterative, CappedAtThreeIterationsReportsNonConvergence) {
   // (cg_auto reports the backend it chose: "cg_auto/cg_amg".)
   EXPECT_EQ(r.solver.substr(0, GetParam().size()), GetParam());
   EXPECT_TRUE(has(msg, "static solid 'beam': " + r.solver +
-                           " did not converge: 3 "
-                           "iterations, relative residual " +
+                           " did not converge: it reached its iteration budget (3 iterations) with "
+                           "relative residual " +
                            format_sci(r.residual) + " > tolerance 1e-15"));
 }
 
@@ -139,6 +139,28 @@ TEST_P(Iterative, ZeroRowIsSingularAtSetOperator) {
   const std::string msg = solver_error_of([&] { solver->set_operator(A); });
   EXPECT_TRUE(has(msg, "singular"));
   EXPECT_TRUE(has(msg, "row 5"));
+  try {
+    solver->set_operator(A);
+  } catch (const SolverError& e) {
+    EXPECT_EQ(e.cause(), SolverError::Cause::singular);
+  }
+}
+
+TEST_P(Iterative, NonFiniteRightHandSideNamesItsRow) {
+  auto solver = make_linear_solver(params_for(GetParam()));
+  const SparseMatrix A = poisson_2d(6);
+  solver->set_operator(A);
+  Vector b = Vector::Ones(A.rows());
+  b[7] = std::numeric_limits<Real>::quiet_NaN();
+  Vector x;
+  try {
+    solver->solve(b, x);
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_EQ(e.cause(), SolverError::Cause::non_finite_rhs);
+    EXPECT_EQ(e.row(), 7);
+    EXPECT_TRUE(has(e.what(), "the right-hand side has nan at row 7 (of 36)")) << e.what();
+  }
 }
 
 TEST_P(Iterative, WarmStartFromTheSolutionNeedsNoIteration) {
@@ -169,8 +191,13 @@ TEST(RequireConverged, MessageHasSystemSolverIterationsResidualTolerance) {
   r.tolerance = 1e-10;
   r.solver = "bicgstab_ilut";
   EXPECT_EQ(solver_error_of([&] { require_converged(r, "static solid 'beam'"); }),
-            "static solid 'beam': bicgstab_ilut did not converge: 10000 iterations, relative "
-            "residual 3.2e-4 > tolerance 1e-10");
+            "static solid 'beam': bicgstab_ilut did not converge: it reached its iteration budget (10000 "
+            "iterations) with relative residual 3.2e-4 > tolerance 1e-10");
+  try {
+    require_converged(r, "s");
+  } catch (const SolverError& e) {
+    EXPECT_EQ(e.cause(), SolverError::Cause::not_converged);
+  }
   r.converged = true;
   EXPECT_NO_THROW(require_converged(r, "static solid 'beam'"));
 }

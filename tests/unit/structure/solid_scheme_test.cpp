@@ -95,6 +95,28 @@ region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65
   }
 }
 
+TEST(StaticSolidScheme, AnIterativeSolveOutOfIterationsSaysSoAndWhatToChange) {
+  const std::string bc = R"(
+[boundary.left]
+type = "displacement"
+region = { shape = { type = "rectangle", min = [-0.05, -0.05], max = [0.05, 0.65] } }
+[static_solid]
+linear_solver = "bicgstab_ilut"
+max_iterations = 1
+tolerance = 1e-14
+)" + pull_right;
+  try {
+    run_case(block_case(bc), "budget");
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.cause(), SolverError::Cause::not_converged);
+    EXPECT_NE(what.find("reached its iteration budget (1 iterations)"), std::string::npos) << what;
+    EXPECT_NE(what.find("(static_solid.max_iterations = 1: raise it"), std::string::npos) << what;
+    EXPECT_EQ(what.find("rigid motion"), std::string::npos) << what;
+  }
+}
+
 TEST(StaticSolidScheme, SummaryHasSolverStatistics) {
   const std::string bc = R"(
 [boundary.left]
