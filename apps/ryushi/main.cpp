@@ -1,5 +1,5 @@
 // ryushi: the command line.
-//   ryushi run CASE [-o DIR] [--threads N] [--set key=value]... [--quiet]
+//   ryushi run CASE [-o DIR | --restart DIR] [--threads N] [--set key=value]... [--quiet]
 //   ryushi check CASE [--set key=value]...
 //   ryushi --version
 // Any error ends with a one-line message on stderr and a non-zero exit code; SIGINT/SIGTERM end
@@ -43,13 +43,15 @@ bool render_picture(const fs::path& vtu, const std::string& field, const fs::pat
   return true;
 }
 
-int run_case(const std::string& case_file, const std::string& out_dir, int threads,
+int run_case(const std::string& case_file, const std::string& out_dir, const std::string& restart_dir, int threads,
              const std::vector<std::string>& overrides, bool quiet) {
   if (threads > 0) ryushi::set_num_threads(threads);
   const auto spec = ryushi::cases::read_case(case_file, overrides);
   auto sim = ryushi::cases::make_simulation(spec);
   const std::string name = spec.simulation.name.empty() ? fs::path(case_file).stem().string() : spec.simulation.name;
-  const fs::path out = out_dir.empty() ? fs::path("out") / name : fs::path(out_dir);
+  if (!restart_dir.empty() && !out_dir.empty())
+    throw ryushi::InputError("--restart DIR goes on in DIR: give no -o with it");
+  const fs::path out = !restart_dir.empty() ? fs::path(restart_dir) : out_dir.empty() ? fs::path("out") / name : fs::path(out_dir);
   if (!quiet) {
     std::cout << fmt::format("ryushi {}: case '{}' ({}D, solver '{}'), {} particles, {} threads\n",
                              RYUSHI_VERSION, name, sim->dimension(), spec.solver_label(),
@@ -60,6 +62,7 @@ int run_case(const std::string& case_file, const std::string& out_dir, int threa
   options.output_dir = out;
   options.progress = !quiet;
   options.terminal = isatty(STDERR_FILENO) != 0;
+  options.restart = !restart_dir.empty();
   const auto result = sim->run(options);
   if (result.signal != 0) {
     if (!quiet) std::cout << "Run summary:     " << fs::absolute(result.summary_file).string() << " (interrupted)\n";
@@ -101,7 +104,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ryushi ") + RYUSHI_VERSION);
   app.require_subcommand(1);
 
-  std::string case_file, out_dir;
+  std::string case_file, out_dir, restart_dir;
   int threads = 0;
   bool quiet = false;
   std::vector<std::string> overrides;
@@ -109,6 +112,8 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run a case and write its output");
   run->add_option("case", case_file, "Case file (TOML)")->required();
   run->add_option("-o,--output", out_dir, "Output directory (default: out/<case name>)");
+  run->add_option("--restart", restart_dir,
+                  "Go on from the checkpoint in DIR (an earlier run's output directory) and write on there");
   run->add_option("--threads", threads, "Number of threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_option("--set", overrides, "Override a case key: --set simulation.end_time=0.5")->take_all()->allow_extra_args(false);
   run->add_flag("-q,--quiet", quiet, "No progress line or messages, only errors");
@@ -125,7 +130,7 @@ int main(int argc, char** argv) {
 
   ryushi::install_interrupt_handlers();
   try {
-    if (*run) return run_case(case_file, out_dir, threads, overrides, quiet);
+    if (*run) return run_case(case_file, out_dir, restart_dir, threads, overrides, quiet);
     if (*check) return check_case(case_file, overrides);
   } catch (const ryushi::Error& e) {
     std::cerr << "ryushi: error: " << e.what() << "\n";

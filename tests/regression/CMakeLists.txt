@@ -75,6 +75,25 @@ foreach(sig INT TERM)
                    ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupt_${sig})
   set_tests_properties(regression.interrupt.${sig} PROPERTIES LABELS "regression")
 endforeach()
+# Checkpoint and restart: a run stopped after its first checkpoint (KILL: a crash; INT: a
+# graceful stop, which writes one more) and restarted ends with the files of the run that was
+# not stopped, byte for byte (one thread).
+set(restart_args_dam_break_2d --set simulation.end_time=0.1 --set output.checkpoint_interval=0.02 --threads 1)
+set(restart_args_elastic_wall_2d --set simulation.end_time=0.3 --set mps_fluid.settle_steps=50
+    --set output.checkpoint_interval=0.05 --threads 1)
+foreach(name dam_break_2d elastic_wall_2d)
+  foreach(sig KILL INT)
+    add_test(NAME regression.restart.${name}.${sig}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${sig} $<TARGET_FILE:ryushi>
+                     ${PROJECT_SOURCE_DIR}/cases/${name}/case.toml ${CMAKE_CURRENT_BINARY_DIR}/restart_${name}_${sig}
+                     ${restart_args_${name}})
+    set_tests_properties(regression.restart.${name}.${sig} PROPERTIES LABELS "regression")
+  endforeach()
+endforeach()
+ryushi_error_test(restart_without_checkpoint "checkpoint '.*/no_such_run/checkpoint.ryushi': cannot be read"
+                  run ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --restart ${CMAKE_CURRENT_BINARY_DIR}/no_such_run)
+ryushi_error_test(restart_with_output "--restart DIR goes on in DIR: give no -o with it"
+                  run ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --restart a -o b)
 file(GLOB bad_cases ${bad}/*.toml)
 add_test(NAME regression.check_agrees_with_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_agrees.sh $<TARGET_FILE:ryushi> ${CMAKE_CURRENT_BINARY_DIR}/agree ${bad_cases})

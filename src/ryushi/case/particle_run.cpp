@@ -7,7 +7,9 @@
 #include <iostream>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
+#include "ryushi/case/checkpoint.hpp"
 #include "ryushi/case/probe_registry.hpp"
 #include "ryushi/case/progress.hpp"
 #include "ryushi/case/scheme_registry.hpp"
@@ -30,6 +32,7 @@ ParticleRun<dim>::ParticleRun(const io::CaseSpec& spec, const Registry& registry
   body_reports_ = std::move(setup.bodies);
   return make_context<dim>(spec, std::move(setup.particles));
 }()) {
+  initial_particles_ = ctx_.particles.local_count();
   schemes_ = make_schemes<dim>(spec_, registry);
   for (const auto& s : schemes_.schemes) transient_ = transient_ || s->transient();
   const auto ids = geometry::body_ids(spec_);
@@ -181,23 +184,39 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   const auto& sim = spec_.simulation;
   const std::string name = sim.name.empty() ? "case" : sim.name;
   const fs::path out = options.output_dir;
+  const bool restart = options.restart;
+  RunCheckpoint resumed;
+  if (restart) {
+    resumed = read_checkpoint(out / checkpoint_file_name, case_fingerprint(spec_, initial_particles_));
+    if (!transient_) throw InputError(fmt::format("{}: --restart: the case has no time march to go on with", spec_.file));
+  } else {
+    const io::ClearedOutput cleared = io::clear_earlier_output(out, name);
+    if (cleared.total() > 0 && options.progress)
+      log << fmt::format("ryushi: cleared the earlier output of '{}' from {}: {} snapshots, {} probe files, {} others\n",
+                         name, out.string(), cleared.snapshots, cleared.probes, cleared.others);
+  }
   std::error_code ec;
-  const io::ClearedOutput cleared = io::clear_earlier_output(out, name);
-  if (cleared.total() > 0 && options.progress)
-    log << fmt::format("ryushi: cleared the earlier output of '{}' from {}: {} snapshots, {} probe files, {} others\n",
-                       name, out.string(), cleared.snapshots, cleared.probes, cleared.others);
   fs::create_directories(out / "snapshots", ec);
   if (ec) throw Error(fmt::format("cannot create output directory '{}': {}", out.string(), ec.message()));
   if (!spec_.probes.empty()) fs::create_directories(out / "probes", ec);
 
   RunResult result;
   result.pvd = out / (name + ".pvd");
-  io::PvdCollection pvd(result.pvd);
+  io::PvdCollection pvd = restart ? io::PvdCollection(result.pvd, resumed.pvd) : io::PvdCollection(result.pvd);
   std::vector<io::CsvSeries> probe_files;
   for (const auto& p : probes_) {
     std::vector<std::string> columns = {"time"};
     for (auto& c : p->columns()) columns.push_back(std::move(c));
-    probe_files.emplace_back(out / "probes" / (p->name() + ".csv"), std::move(columns));
+    const fs::path file = out / "probes" / (p->name() + ".csv");
+    if (!restart) {
+      probe_files.emplace_back(file, std::move(columns));
+      continue;
+    }
+    const auto it = std::find_if(resumed.probes.begin(), resumed.probes.end(),
+                                 [&](const auto& f) { return f.name == p->name(); });
+    if (it == resumed.probes.end())
+      throw InputError(fmt::format("{}: --restart: probe '{}' is not in the checkpoint", spec_.file, p->name()));
+    probe_files.emplace_back(file, std::move(columns), it->rows, it->bytes);
   }
   // Probes sample with the snapshots unless output.probe_interval is given (0: every step).
   const bool probes_with_snapshots = !spec_.output.probe_interval.has_value();
@@ -211,10 +230,10 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     }
   };
 
-  int snapshot = 0;
+  long snapshot = 0;
   auto write_output = [&] {
     check_finite(ctx_.particles, fmt::format("at step {} (t = {:.6g} s)", ctx_.step, ctx_.time));
-    const fs::path rel = fs::path("snapshots") / fmt::format("{}_{:06d}.vtu", name, snapshot++);
+    const fs::path rel = io::snapshot_relative_path(name, snapshot++);
     io::write_vtu<dim>(out / rel, ctx_.particles, ctx_.time, spec_.output.fields);
     pvd.add(ctx_.time, rel);
     result.last_snapshot = out / rel;
@@ -222,50 +241,74 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   };
 
   ProgressLine progress(log, sim.end_time, options.progress && transient_, options.terminal);
-  for (auto& s : schemes_.schemes) s->initialize(ctx_);
   std::vector<scheme::Coupling<dim>*> couplings;
-  for (auto& c : schemes_.couplings) {
-    c->initialize(ctx_);
-    couplings.push_back(c.get());
-  }
+  for (auto& c : schemes_.couplings) couplings.push_back(c.get());
   scheme::CouplingExchange<dim> exchange(couplings);
   if (options.progress)
     for (const auto& w : warnings_) log << "ryushi: warning: " << w << "\n";
-  const Real speed_limit = blow_up_speed();
-  Real first_limit = 0;
-  write_output();
-  if (!probes_with_snapshots) sample_probes();
+
+  const Real output_interval = spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
+  const Real checkpoint_interval = spec_.output.checkpoint_interval;
+  Loop loop;
+  if (restart) {
+    loop = resume_from(resumed);
+    snapshot = resumed.snapshot;
+    if (!resumed.pvd.empty()) result.last_snapshot = out / resumed.pvd.back().file;
+    const int removed = io::remove_later_snapshots(out, name, snapshot);
+    if (options.progress)
+      log << fmt::format("ryushi: restarted from {} at step {}, t = {:.6g} s{}\n", (out / checkpoint_file_name).string(),
+                         ctx_.step, ctx_.time,
+                         removed > 0 ? fmt::format(" ({} later snapshots of the stopped run removed)", removed) : "");
+  } else {
+    for (auto& sc : schemes_.schemes) sc->initialize(ctx_);
+    for (auto& c : schemes_.couplings) c->initialize(ctx_);
+    loop.speed_limit = blow_up_speed();
+    loop.next_output = output_interval;
+    loop.next_probe = probe_interval;
+    loop.next_checkpoint = checkpoint_interval;
+    write_output();
+    if (!probes_with_snapshots) sample_probes();
+  }
+  const auto checkpoint = [&] {
+    write_checkpoint(out / checkpoint_file_name, checkpoint_of(loop, snapshot, pvd, probe_files));
+    ++result.checkpoints;
+  };
   if (transient_) {
-    Real next_output = spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
     const Real eps = 1e-12 * std::max<Real>(1, sim.end_time);
-    bool written = true;
-    Real next_probe = probe_interval;
-    bool probed = true;
     while (ctx_.time < sim.end_time - eps) {
       const Real limit = sim.time_step > 0 ? sim.time_step : stable_limit();
       const Real dt = next_time_step(limit);
-      for (auto& s : schemes_.schemes) s->step(ctx_, dt, exchange);
+      for (auto& sc : schemes_.schemes) sc->step(ctx_, dt, exchange);
       ctx_.time += dt;
       ++ctx_.step;
-      if (ctx_.step == 1) first_limit = limit;
-      check_blow_up(speed_limit, limit, first_limit);
-      written = false;
-      if (ctx_.time >= next_output - eps) {
+      if (ctx_.step == 1) loop.first_limit = limit;
+      check_blow_up(loop.speed_limit, limit, loop.first_limit);
+      loop.written = false;
+      if (ctx_.time >= loop.next_output - eps) {
         write_output();
-        written = true;
-        while (next_output <= ctx_.time + eps) next_output += spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
+        loop.written = true;
+        while (loop.next_output <= ctx_.time + eps) loop.next_output += output_interval;
       }
-      probed = false;
-      if (!probes_with_snapshots && ctx_.time >= next_probe - eps) {
+      loop.probed = false;
+      if (!probes_with_snapshots && ctx_.time >= loop.next_probe - eps) {
         sample_probes();
-        probed = true;
-        while (probe_interval > 0 && next_probe <= ctx_.time + eps) next_probe += probe_interval;
+        loop.probed = true;
+        while (probe_interval > 0 && loop.next_probe <= ctx_.time + eps) loop.next_probe += probe_interval;
       }
       progress.update(ctx_.step, ctx_.time);
-      if (interrupt_signal() != 0) break;
+      if (interrupt_signal() != 0) {
+        checkpoint();  // what the run needs to go on later (--restart)
+        break;
+      }
+      if (checkpoint_interval > 0 && ctx_.time >= loop.next_checkpoint - eps && ctx_.time < sim.end_time - eps) {
+        while (loop.next_checkpoint <= ctx_.time + eps) loop.next_checkpoint += checkpoint_interval;
+        checkpoint();
+        // A clean point: the schemes go on from what they saved, as a restarted run does.
+        resume_schemes(state_of_schemes());
+      }
     }
-    if (!written) write_output();
-    if (!probes_with_snapshots && !probed) sample_probes();
+    if (!loop.written) write_output();
+    if (!probes_with_snapshots && !loop.probed) sample_probes();
     progress.finish(ctx_.step, ctx_.time);
   }
 
@@ -274,7 +317,8 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   if (result.signal != 0) {
     s.status = "interrupted";
     log << fmt::format("ryushi: interrupted (signal {}) at step {}, t = {:.6g} s of {:.6g} s; the output so far is "
-                       "complete\n", result.signal, ctx_.step, ctx_.time, sim.end_time);
+                       "complete{}\n", result.signal, ctx_.step, ctx_.time, sim.end_time,
+                       transient_ ? "; go on with: ryushi run CASE --restart " + out.string() : "");
   }
   s.case_file = spec_.file;
   s.case_name = name;
@@ -289,11 +333,82 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
   s.info["threads"] = std::to_string(num_threads());
   s.info["snapshots"] = std::to_string(snapshot);
   s.info["pvd"] = result.pvd.filename().string();
+  if (restart) s.info["restarted_at"] = fmt::format("{}", resumed.time);
   for (std::size_t b = 0; b < spec_.bodies.size(); ++b)
     s.statistics["particles." + spec_.bodies[b].name] = body_reports_[b].total();
   result.summary_file = out / "summary.json";
   io::write_run_summary(result.summary_file, s);
   return result;
+}
+
+template <int dim>
+std::pair<std::vector<std::pair<std::string, scheme::SchemeState>>,
+          std::vector<std::pair<std::string, scheme::SchemeState>>>
+ParticleRun<dim>::state_of_schemes() const {
+  std::vector<std::pair<std::string, scheme::SchemeState>> schemes, couplings;
+  for (std::size_t k = 0; k < schemes_.schemes.size(); ++k)
+    schemes.emplace_back(schemes_.names[k], schemes_.schemes[k]->checkpoint_state());
+  for (const auto& c : schemes_.couplings) couplings.emplace_back(spec_.coupling, c->checkpoint_state());
+  return {schemes, couplings};
+}
+
+template <int dim>
+void ParticleRun<dim>::resume_schemes(const std::pair<std::vector<std::pair<std::string, scheme::SchemeState>>,
+                                                      std::vector<std::pair<std::string, scheme::SchemeState>>>& states) {
+  const auto& [schemes, couplings] = states;
+  if (schemes.size() != schemes_.schemes.size() || couplings.size() != schemes_.couplings.size())
+    throw InputError(fmt::format("{}: --restart: the checkpoint has {} solvers and {} couplings, the case {} and {}",
+                                 spec_.file, schemes.size(), couplings.size(), schemes_.schemes.size(),
+                                 schemes_.couplings.size()));
+  for (std::size_t k = 0; k < schemes.size(); ++k) schemes_.schemes[k]->resume(ctx_, schemes[k].second);
+  for (std::size_t k = 0; k < couplings.size(); ++k) schemes_.couplings[k]->resume(ctx_, couplings[k].second);
+}
+
+template <int dim>
+RunCheckpoint ParticleRun<dim>::checkpoint_of(const Loop& loop, long snapshot, const io::PvdCollection& pvd,
+                                              const std::vector<io::CsvSeries>& probe_files) const {
+  RunCheckpoint c;
+  c.version = RYUSHI_VERSION;
+  c.fingerprint = case_fingerprint(spec_, initial_particles_);
+  c.time = ctx_.time;
+  c.step = ctx_.step;
+  c.snapshot = snapshot;
+  c.next_output = loop.next_output;
+  c.next_probe = loop.next_probe;
+  c.next_checkpoint = loop.next_checkpoint;
+  c.speed_limit = loop.speed_limit;
+  c.first_limit = loop.first_limit;
+  c.written = loop.written;
+  c.probed = loop.probed;
+  c.pvd = pvd.entries();
+  for (std::size_t p = 0; p < probes_.size(); ++p)
+    c.probes.push_back({probes_[p]->name(), probe_files[p].rows(), probe_files[p].bytes()});
+  c.local_count = ctx_.particles.local_count();
+  c.next_id = ctx_.particles.next_id();
+  c.fields = ctx_.particles.raw_fields();
+  std::tie(c.schemes, c.couplings) = state_of_schemes();
+  return c;
+}
+
+template <int dim>
+typename ParticleRun<dim>::Loop ParticleRun<dim>::resume_from(const RunCheckpoint& c) {
+  try {
+    ctx_.particles.restore_raw(c.local_count, c.next_id, c.fields);
+  } catch (const Error& e) {
+    throw InputError(fmt::format("{}: --restart: the checkpoint's particles do not fit this case: {}", spec_.file, e.what()));
+  }
+  ctx_.time = c.time;
+  ctx_.step = c.step;
+  resume_schemes({c.schemes, c.couplings});
+  Loop loop;
+  loop.next_output = c.next_output;
+  loop.next_probe = c.next_probe;
+  loop.next_checkpoint = c.next_checkpoint;
+  loop.speed_limit = c.speed_limit;
+  loop.first_limit = c.first_limit;
+  loop.written = c.written;
+  loop.probed = c.probed;
+  return loop;
 }
 
 template class ParticleRun<2>;

@@ -16,6 +16,8 @@ class ParticlesOnlyScheme final : public scheme::TimeScheme<dim> {
   /// The fields it writes: number density, free surface.
   void prepare(scheme::Context<dim>& ctx) override;
   void initialize(scheme::Context<dim>& ctx) override;
+  /// Nothing to keep: its state is in the store.
+  void resume(scheme::Context<dim>&, const scheme::SchemeState&) override {}
   bool transient() const override { return false; }
   void step(scheme::Context<dim>&, Real, scheme::Exchange<dim>&) override {}
   std::map<std::string, double> statistics() const override { return stats_; }

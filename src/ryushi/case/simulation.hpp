@@ -20,6 +20,9 @@ struct RunOptions {
   bool progress = true;              ///< print a progress line on `log`
   bool terminal = false;             ///< redraw the progress line in place
   std::ostream* log = nullptr;       ///< progress and messages; null = std::cerr
+  /// Go on from output_dir/checkpoint.ryushi (case/checkpoint.hpp) instead of starting; the
+  /// output continues in output_dir.
+  bool restart = false;
 };
 
 struct RunResult {
@@ -27,6 +30,7 @@ struct RunResult {
   std::filesystem::path pvd;            ///< the ParaView time series
   std::filesystem::path last_snapshot;  ///< the last VTU written
   std::filesystem::path summary_file;   ///< summary.json
+  int checkpoints = 0;                  ///< checkpoints written
   int signal = 0;                       ///< SIGINT/SIGTERM that stopped the run early (core/interrupt.hpp), or 0
 };
 

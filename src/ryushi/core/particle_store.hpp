@@ -21,6 +21,11 @@ namespace ryushi {
 /// Element type of a field, for I/O.
 enum class ScalarType { float64, int64, int32, uint8 };
 
+/// Bytes of one scalar of `t`.
+constexpr std::size_t scalar_bytes(ScalarType t) {
+  return t == ScalarType::uint8 ? 1 : t == ScalarType::int32 ? 4 : 8;
+}
+
 /// Type-erased view of one field: what I/O and reordering need.
 class FieldArray {
  public:
@@ -31,6 +36,7 @@ class FieldArray {
   virtual int components() const = 0;
   /// Raw contiguous data: components() scalars of scalar_type() per particle.
   virtual const void* data() const = 0;
+  virtual void* mutable_data() = 0;
   virtual void resize(std::size_t n) = 0;
   /// new[i] = old[order[i]] for i < order.size(); the field's size becomes order.size().
   virtual void gather(std::span<const Index> order) = 0;
@@ -38,6 +44,14 @@ class FieldArray {
   virtual void copy_particle(const FieldArray& src, Index from, Index to) = 0;
   virtual std::unique_ptr<FieldArray> empty_clone() const = 0;
   virtual std::type_index tag() const = 0;
+};
+
+/// One field's local particles as bytes (checkpoints: ParticleStore::raw_fields, restore_raw).
+struct RawField {
+  std::string label;
+  ScalarType type = ScalarType::float64;
+  int components = 1;
+  std::vector<unsigned char> bytes;  ///< local particles * components * scalar_bytes(type)
 };
 
 namespace detail {
@@ -58,6 +72,7 @@ class TypedFieldArray final : public FieldArray {
   ScalarType scalar_type() const override { return ScalarInfo<T>::type; }
   int components() const override { return ScalarInfo<T>::n; }
   const void* data() const override { return values.data(); }
+  void* mutable_data() override { return values.data(); }
   void resize(std::size_t n) override { values.resize(n, zero()); }
   void gather(std::span<const Index> order) override {
     std::vector<T> out(order.size());
@@ -189,6 +204,49 @@ class ParticleStore {
     for (auto& f : fields_) f->gather(order);
     size_ = local_ = static_cast<Index>(order.size());
     return order;
+  }
+
+  /// The next id add_particle() or resize() would give (checkpoints).
+  std::int64_t next_id() const { return next_id_; }
+
+  std::vector<RawField> raw_fields() const {
+    std::vector<RawField> out;
+    for (const auto& f : fields_) {
+      RawField r{std::string(f->label()), f->scalar_type(), f->components(), {}};
+      const std::size_t n = static_cast<std::size_t>(local_) * static_cast<std::size_t>(r.components) * scalar_bytes(r.type);
+      const auto* p = static_cast<const unsigned char*>(f->data());
+      r.bytes.assign(p, p + n);
+      out.push_back(std::move(r));
+    }
+    return out;
+  }
+  /// Replace every particle by those of `fields` (one entry per field of this store, by label,
+  /// of the same type; afterwards in the order of `fields`); the halo must be empty. Throws
+  /// Error naming the first field that is missing, extra or of another type or size.
+  void restore_raw(Index local_count, std::int64_t next_id, const std::vector<RawField>& fields) {
+    if (halo_count() != 0) throw Error("ParticleStore: clear the halo before restoring");
+    if (fields.size() != fields_.size()) {
+      std::string have, want;
+      for (const auto& f : fields_) have += (have.empty() ? "" : ", ") + std::string(f->label());
+      for (const auto& r : fields) want += (want.empty() ? "" : ", ") + r.label;
+      throw Error("the fields differ: this run has " + have + "; the checkpoint " + want);
+    }
+    std::vector<std::unique_ptr<FieldArray>> ordered;
+    for (const auto& r : fields) {
+      auto it = std::find_if(fields_.begin(), fields_.end(), [&](const auto& f) { return f && f->label() == r.label; });
+      if (it == fields_.end()) throw Error("the checkpoint has field '" + r.label + "', which this run does not");
+      auto& f = *it;
+      const std::size_t n = static_cast<std::size_t>(local_count) * static_cast<std::size_t>(f->components()) *
+                            scalar_bytes(f->scalar_type());
+      if (f->scalar_type() != r.type || f->components() != r.components || r.bytes.size() != n)
+        throw Error("field '" + r.label + "' has another type or size in the checkpoint");
+      f->resize(static_cast<std::size_t>(local_count));
+      std::copy(r.bytes.begin(), r.bytes.end(), static_cast<unsigned char*>(f->mutable_data()));
+      ordered.push_back(std::move(f));
+    }
+    fields_ = std::move(ordered);
+    size_ = local_ = local_count;
+    next_id_ = next_id;
   }
 
   /// All fields, in the order they were added (for I/O).

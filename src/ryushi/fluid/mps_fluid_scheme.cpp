@@ -112,6 +112,47 @@ void MpsFluidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
 }
 
 template <int dim>
+scheme::SchemeState MpsFluidScheme<dim>::checkpoint_state() const {
+  return {{"counters",
+           {static_cast<double>(steps_), static_cast<double>(settle_steps_done_), iterations_sum_,
+            static_cast<double>(iterations_max_), static_cast<double>(jacobi_steps_), residual_max_, unknowns_max_,
+            collisions_, fluid_removed_, static_cast<double>(fluid_initial_), stabilized_pairs_, dt_min_, dt_max_}},
+          {"seconds",
+           {seconds_neighbors_, seconds_explicit_, seconds_density_, seconds_assembly_, seconds_setup_, seconds_solve_,
+            seconds_correction_}}};
+}
+
+template <int dim>
+void MpsFluidScheme<dim>::resume(scheme::Context<dim>&, const scheme::SchemeState& state) {
+  const auto& c = scheme::state_entry(state, "counters", 13);
+  steps_ = static_cast<long>(c[0]);
+  settle_steps_done_ = static_cast<long>(c[1]);
+  iterations_sum_ = c[2];
+  iterations_max_ = static_cast<int>(c[3]);
+  jacobi_steps_ = static_cast<long>(c[4]);
+  residual_max_ = c[5];
+  unknowns_max_ = c[6];
+  collisions_ = c[7];
+  fluid_removed_ = c[8];
+  fluid_initial_ = static_cast<Index>(c[9]);
+  stabilized_pairs_ = c[10];
+  dt_min_ = c[11];
+  dt_max_ = c[12];
+  const auto& t = scheme::state_entry(state, "seconds", 7);
+  seconds_neighbors_ = t[0];
+  seconds_explicit_ = t[1];
+  seconds_density_ = t[2];
+  seconds_assembly_ = t[3];
+  seconds_setup_ = t[4];
+  seconds_solve_ = t[5];
+  seconds_correction_ = t[6];
+  solver_ = linsolve::make_linear_solver(params_.solver);
+  system_ = PressureSystem{};
+  source_b_.clear();
+  last_solve_ = linsolve::SolveReport{};
+}
+
+template <int dim>
 void MpsFluidScheme<dim>::refresh_neighbors(scheme::Context<dim>& ctx) const {
   ctx.update_neighbors();
   mark_pressure_carriers<dim>(ctx, params_.solid_wall_reach * ctx.l0);

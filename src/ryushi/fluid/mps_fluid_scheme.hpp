@@ -59,6 +59,10 @@ class MpsFluidScheme final : public scheme::TimeScheme<dim> {
   /// an InputError), the domain rule.
   void prepare(scheme::Context<dim>& ctx) override;
   void initialize(scheme::Context<dim>& ctx) override;
+  /// The counters and running statistics.
+  scheme::SchemeState checkpoint_state() const override;
+  /// The counters back; a new linear solver and pressure system (no preconditioner kept).
+  void resume(scheme::Context<dim>& ctx, const scheme::SchemeState& state) override;
   bool transient() const override { return true; }
   Real stable_time_step(const scheme::Context<dim>& ctx) const override;
   /// max(sqrt(2 |g| H), the walls' speed), H the extent of the fluid particles along gravity.

@@ -69,6 +69,22 @@ void FluidSolidCoupling<dim>::initialize(scheme::Context<dim>& ctx) {
 }
 
 template <int dim>
+scheme::SchemeState FluidSolidCoupling<dim>::checkpoint_state() const {
+  std::vector<double> total(total_.data(), total_.data() + dim);
+  return {{"relaxation", {omega_, static_cast<double>(moves_), static_cast<double>(wet_)}}, {"total", total}};
+}
+
+template <int dim>
+void FluidSolidCoupling<dim>::resume(scheme::Context<dim>&, const scheme::SchemeState& state) {
+  const auto& r = scheme::state_entry(state, "relaxation", 3);
+  omega_ = r[0];
+  moves_ = static_cast<long>(r[1]);
+  wet_ = static_cast<Index>(r[2]);
+  const auto& t = scheme::state_entry(state, "total", dim);
+  for (int a = 0; a < dim; ++a) total_[a] = t[static_cast<std::size_t>(a)];
+}
+
+template <int dim>
 void FluidSolidCoupling<dim>::exchange(scheme::ExchangePoint point, scheme::Context<dim>& ctx, Real dt) {
   if (point == scheme::ExchangePoint::pressure_solved) load_solids(ctx);
   else if (point == scheme::ExchangePoint::structure_solved && settings_.two_way) move_solids(ctx, dt, false);

@@ -68,12 +68,14 @@ template <int dim>
 class FluidSolidCoupling final : public scheme::Coupling<dim> {
  public:
   explicit FluidSolidCoupling(const io::CaseSpec& spec);
-  /// field::ExternalForce (zero), and with two_way field::ReferencePosition and the solid's
-  /// first displacement applied.
   /// The fields it writes: the external force, and for two_way the reference positions (the
   /// particles' now) and the residual.
   void prepare(scheme::Context<dim>& ctx) override;
+  /// With two_way: the solid's first displacement applied.
   void initialize(scheme::Context<dim>& ctx) override;
+  /// The relaxation of the last move and the counters (checkpoints).
+  scheme::SchemeState checkpoint_state() const override;
+  void resume(scheme::Context<dim>& ctx, const scheme::SchemeState& state) override;
   void exchange(scheme::ExchangePoint point, scheme::Context<dim>& ctx, Real dt) override;
   /// fluid_force_x/y(/z): the total load of the last exchange (N, N/m in 2D); wet_solid_particles;
   /// with two_way the last relaxation (coupling_relaxation).

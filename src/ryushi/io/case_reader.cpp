@@ -111,6 +111,8 @@ OutputSpec read_output(TableReader& t) {
     o.probe_interval = t.required_quantity("probe_interval", dims::time);
     t.check(*o.probe_interval >= 0, "probe_interval", fmt::format("must be >= 0 (got {})", *o.probe_interval));
   }
+  o.checkpoint_interval = t.optional_quantity("checkpoint_interval", dims::time, 0);
+  t.check(o.checkpoint_interval >= 0, "checkpoint_interval", fmt::format("must be >= 0 (got {})", o.checkpoint_interval));
   o.fields = t.optional<std::vector<std::string>>("fields", {});
   o.picture = t.optional<bool>("picture", o.picture);
   o.picture_field = t.optional<std::string>("picture_field", o.picture_field);

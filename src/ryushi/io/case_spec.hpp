@@ -119,6 +119,8 @@ struct OutputSpec {
   std::vector<std::string> fields;   ///< labels to write; empty = every field
   std::string picture_field = "kind";///< field the PNG picture is coloured by
   bool picture = true;               ///< render a PNG of the last snapshot
+  /// s between checkpoints (case/checkpoint.hpp); 0 = none (an interrupted run writes one anyway)
+  Real checkpoint_interval = 0;
 };
 
 struct MpsSpec {

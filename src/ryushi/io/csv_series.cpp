@@ -45,6 +45,30 @@ CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> column
   bytes_ = header.size();
 }
 
+CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> columns, std::size_t rows,
+                     std::size_t bytes)
+    : path_(std::move(path)), columns_(std::move(columns)) {
+  std::string header;
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    if (c) header += ',';
+    header += csv_quote(columns_[c]);
+  }
+  header += '\n';
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path_, ec);
+  if (ec || size < bytes || bytes < header.size())
+    throw Error("CSV series '" + path_.string() + "': cannot go on from " + std::to_string(rows) + " rows (" +
+                std::to_string(bytes) + " bytes): the file is missing or shorter");
+  open_file();
+  std::string head(header.size(), '\0');
+  if (::pread(fd_, head.data(), head.size(), 0) != static_cast<ssize_t>(head.size()) || head != header)
+    throw Error("CSV series '" + path_.string() + "': its header is not the probe's columns");
+  if (::ftruncate(fd_, static_cast<off_t>(bytes)) != 0)
+    throw Error("CSV series '" + path_.string() + "': cannot cut it back: " + system_error_text(errno));
+  bytes_ = bytes;
+  rows_ = rows;
+}
+
 CsvSeries::CsvSeries(CsvSeries&& other) noexcept
     : path_(std::move(other.path_)),
       columns_(std::move(other.columns_)),

@@ -28,6 +28,12 @@ class CsvSeries {
   /// Start a new series at `path` (replacing an old file; its directory must exist) and write
   /// the header. At least one column.
   CsvSeries(std::filesystem::path path, std::vector<std::string> columns);
+  /// Go on with the series at `path` from its first `rows` rows, `bytes` long with the header
+  /// (a restarted run): the file is cut back to them. Error naming the file if it is shorter or
+  /// its header is not `columns`'.
+  CsvSeries(std::filesystem::path path, std::vector<std::string> columns, std::size_t rows, std::size_t bytes);
+  /// Bytes of the header and complete rows written so far.
+  std::size_t bytes() const { return bytes_; }
   CsvSeries(CsvSeries&& other) noexcept;
   CsvSeries& operator=(CsvSeries&& other) noexcept;
   CsvSeries(const CsvSeries&) = delete;

@@ -9,6 +9,11 @@
 namespace ryushi::io {
 PvdCollection::PvdCollection(std::filesystem::path pvd_file) : path_(std::move(pvd_file)) { write(); }
 
+PvdCollection::PvdCollection(std::filesystem::path pvd_file, std::vector<Entry> entries)
+    : path_(std::move(pvd_file)), entries_(std::move(entries)) {
+  write();
+}
+
 void PvdCollection::add(double time, const std::filesystem::path& vtu_relative) {
   if (!entries_.empty() && time < entries_.back().time)
     throw Error(fmt::format("PVD collection '{}': snapshot '{}' at time {} is before the last one ({})",

@@ -25,6 +25,8 @@ class PvdCollection {
 
   /// Start a new (empty) collection at `pvd_file`, replacing an old one; its directory must exist.
   explicit PvdCollection(std::filesystem::path pvd_file);
+  /// A collection that goes on from `entries` (a restarted run), written at once.
+  PvdCollection(std::filesystem::path pvd_file, std::vector<Entry> entries);
 
   /// Add a snapshot at simulated `time` (not before the last one; an Error otherwise) whose VTU
   /// lies at `vtu_relative`, a path relative to the .pvd's directory; rewrite the .pvd.

@@ -15,16 +15,6 @@
 namespace ryushi::io {
 namespace {
 
-std::size_t scalar_size(ScalarType t) {
-  switch (t) {
-    case ScalarType::float64: return 8;
-    case ScalarType::int64: return 8;
-    case ScalarType::int32: return 4;
-    case ScalarType::uint8: return 1;
-  }
-  return 0;
-}
-
 
 /// One array of the appended block: either a view of the store's memory or an owned buffer
 /// (3-component padding of 2D vectors, the cell arrays).
@@ -40,12 +30,12 @@ struct Block {
 
 Block view_block(const FieldArray& f, Index n) {
   const std::uint64_t bytes =
-      static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(f.components()) * scalar_size(f.scalar_type());
+      static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(f.components()) * scalar_bytes(f.scalar_type());
   if (f.components() == 1 || f.components() == 3)
     return {std::string(f.label()), f.scalar_type(), f.components(),
             static_cast<const char*>(f.data()), bytes, {}};
   // 2 components: pad to 3 with zero (vectors in 2D; VTK wants 3-vectors for glyphs).
-  const std::size_t s = scalar_size(f.scalar_type());
+  const std::size_t s = scalar_bytes(f.scalar_type());
   Block b{std::string(f.label()), f.scalar_type(), 3, nullptr, 0, {}};
   b.owned.assign(static_cast<std::size_t>(n) * 3 * s, 0);
   const char* src = static_cast<const char*>(f.data());

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ryushi/scheme/checkpoint_state.hpp"
 #include "ryushi/scheme/context.hpp"
 
 namespace ryushi::scheme {
@@ -48,6 +49,9 @@ class Coupling {
   virtual void initialize(Context<dim>&) {}
   virtual void exchange(ExchangePoint point, Context<dim>& ctx, Real dt) = 0;
   virtual std::map<std::string, double> statistics() const { return {}; }
+  /// Checkpoints, as TimeScheme::checkpoint_state and resume (called after the schemes').
+  virtual SchemeState checkpoint_state() const { return {}; }
+  virtual void resume(Context<dim>&, const SchemeState&) {}
 };
 
 /// An Exchange that hands every point to each coupling, in order.

@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "ryushi/scheme/checkpoint_state.hpp"
 #include "ryushi/scheme/context.hpp"
 #include "ryushi/scheme/exchange.hpp"
 #include "ryushi/scheme/time_step.hpp"
@@ -49,6 +50,14 @@ class TimeScheme {
   /// One step from ctx.time to ctx.time + dt (a static scheme in a transient run: a new solve
   /// under the loads now), calling `exchange` at the scheme's exchange points.
   virtual void step(Context<dim>& ctx, Real dt, Exchange<dim>& exchange) = 0;
+  /// Checkpoints (case/checkpoint.hpp): what the scheme keeps beyond the store's fields.
+  virtual SchemeState checkpoint_state() const { return {}; }
+  /// Go on from a checkpoint: in a restarted run instead of initialize() (after prepare(); the
+  /// store and clock hold the checkpoint's), and in the run that wrote it, right after writing,
+  /// so that both continue from the same state: a scheme drops and rebuilds there what it
+  /// derives from the fields (a solid's bonds, system and factorisation; a solver's
+  /// preconditioner). `state`: what checkpoint_state() returned.
+  virtual void resume(Context<dim>& ctx, const SchemeState& state) = 0;
   /// Solver statistics for the run summary (iterations, residuals, ...).
   virtual std::map<std::string, double> statistics() const { return {}; }
 };

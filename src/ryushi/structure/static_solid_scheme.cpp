@@ -214,6 +214,47 @@ void StaticSolidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
 
 template <int dim>
 void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
+  build(ctx);
+  // 5-6. The first solve and the recovery of the fields.
+  solve(ctx);
+}
+
+template <int dim>
+scheme::SchemeState StaticSolidScheme<dim>::checkpoint_state() const {
+  scheme::SchemeState state{{"solves", {static_cast<double>(solves_), solve_seconds_}}};
+  for (const auto& [key, value] : stats_) state["statistic." + key] = {value};
+  return state;
+}
+
+template <int dim>
+void StaticSolidScheme<dim>::resume(scheme::Context<dim>& ctx, const scheme::SchemeState& state) {
+  build(ctx);
+  const auto& solves = scheme::state_entry(state, "solves", 2);
+  solves_ = static_cast<long>(solves[0]);
+  solve_seconds_ = solves[1];
+  stats_.clear();
+  for (const auto& [key, values] : state)
+    if (key.rfind("statistic.", 0) == 0 && values.size() == 1) stats_[key.substr(10)] = values[0];
+}
+
+template <int dim>
+void StaticSolidScheme<dim>::build(scheme::Context<dim>& ctx) {
+  // Where something moves the solid's particles (a two-way coupling), the bonds, loads and
+  // system are those of the reference configuration: built with the particles put back there.
+  auto& store = ctx.particles;
+  const bool moved = store.template has<field::ReferencePosition>();
+  if (moved) std::swap(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
+  try {
+    build_at_reference(ctx);
+  } catch (...) {
+    if (moved) std::swap(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
+    throw;
+  }
+  if (moved) std::swap(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
+}
+
+template <int dim>
+void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   auto& store = ctx.particles;
   const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
   const std::vector<bool> solid = in_system(material);
@@ -251,11 +292,14 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
 
   // The system's block -> particle map and the bonds follow the particles when a scheme
   // reorders them (the fluid does, every few steps).
-  ctx.on_reorder([this](std::span<const Index> order) {
-    const auto index = neighbors::new_indices(order, bonds_.particle_count());  // the count before
-    bonds_.reorder(order);
-    for (auto& p : system_.particle_of) p = index[static_cast<std::size_t>(p)];
-  });
+  if (!follows_reorder_) {
+    ctx.on_reorder([this](std::span<const Index> order) {
+      const auto index = neighbors::new_indices(order, bonds_.particle_count());  // the count before
+      bonds_.reorder(order);
+      for (auto& p : system_.particle_of) p = index[static_cast<std::size_t>(p)];
+    });
+    follows_reorder_ = true;
+  }
 
   stats_["unknowns"] = static_cast<double>(system_.matrix.rows());
   stats_["non_zeros"] = static_cast<double>(system_.matrix.nonZeros());
@@ -268,9 +312,6 @@ void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   stats_["surface_particles"] = traction_rows;  // traction-condition rows (surface = traction)
   stats_["fit_particles"] = fit_rows;           // least-squares rows at truncated neighbourhoods
   for (const auto& [name, count] : loads.selected) stats_["boundary_particles." + name] = count;
-
-  // 5-6. The first solve and the recovery of the fields.
-  solve(ctx);
 }
 
 template <int dim>

@@ -57,6 +57,11 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   void prepare(scheme::Context<dim>& ctx) override;
   /// Stages 1-4 and the first solve (5-6).
   void initialize(scheme::Context<dim>& ctx) override;
+  /// The solve count and the statistics of the last solve.
+  scheme::SchemeState checkpoint_state() const override;
+  /// Stages 1-4 again, at the reference configuration in the particles' order now; the fields
+  /// of the last solve are the checkpoint's.
+  void resume(scheme::Context<dim>& ctx, const scheme::SchemeState& state) override;
   bool transient() const override { return false; }
   /// In a run with a transient scheme: a new solve under the loads now (the boundaries' and
   /// field::ExternalForce), then the exchange point structure_solved.
@@ -69,6 +74,9 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   void require_finite_loads(const scheme::Context<dim>& ctx, const DenseVector& extra) const;
   /// The solid bodies in the store (InputError if none).
   std::set<int> solid_bodies(const scheme::Context<dim>& ctx) const;
+  /// Stages 1-4 at the reference configuration (field::ReferencePosition where present).
+  void build(scheme::Context<dim>& ctx);
+  void build_at_reference(scheme::Context<dim>& ctx);
   /// 5. the solve with the external forces; 6. u, R, D and the recovered fields.
   void solve(scheme::Context<dim>& ctx);
   /// The positions the bonds and system were built at: field::ReferencePosition where
@@ -83,6 +91,7 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::vector<SymmetryPlane> symmetry_;
   SolidSystem system_;                ///< assembled once; its particle_of follows the particles
   std::unique_ptr<SolidSolver<dim>> solver_;  ///< set up once (factorisation, hierarchy)
+  bool follows_reorder_ = false;      ///< its Context::on_reorder listener is registered
   long solves_ = 0;
   double solve_seconds_ = 0;
   std::map<std::string, double> stats_;

@@ -23,6 +23,8 @@ class DriftScheme final : public scheme::TimeScheme<dim> {
  public:
   explicit DriftScheme(const io::CaseSpec& spec);
   void initialize(scheme::Context<dim>& ctx) override;
+  /// Nothing to keep: its state is in the store.
+  void resume(scheme::Context<dim>&, const scheme::SchemeState&) override {}
   bool transient() const override { return true; }
   Real stable_time_step(const scheme::Context<dim>&) const override { return dt_; }
   void step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) override;

@@ -14,10 +14,6 @@ namespace {
 using test::ScratchDir;
 using test::VtuFile;
 
-std::size_t scalar_bytes(ScalarType t) {
-  return t == ScalarType::int32 ? 4 : t == ScalarType::uint8 ? 1 : 8;
-}
-
 /// Awkward doubles: a denormal, negative zero, extremes, non-terminating binary fractions.
 double tricky(int i) {
   const double values[] = {0.1, -0.0, 1.0 / 3.0, 5e-324, -1.7976931348623157e308, 2.2250738585072014e-308,
