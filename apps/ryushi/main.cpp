@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/core/error.hpp"
@@ -134,6 +135,11 @@ int main(int argc, char** argv) {
     if (*check) return check_case(case_file, overrides);
   } catch (const ryushi::Error& e) {
     std::cerr << "ryushi: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ryushi: error: out of memory: the run needed more than the machine could give, beyond the "
+                 "estimate that let it start (docs/case-format.md, simulation.max_memory); a larger "
+                 "simulation.particle_spacing or an iterative linear solver needs less\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "ryushi: internal error: " << e.what() << "\n";

@@ -94,6 +94,10 @@ ryushi_error_test(restart_without_checkpoint "checkpoint '.*/no_such_run/checkpo
                   run ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --restart ${CMAKE_CURRENT_BINARY_DIR}/no_such_run)
 ryushi_error_test(restart_with_output "--restart DIR goes on in DIR: give no -o with it"
                   run ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --restart a -o b)
+ryushi_error_test(too_many_particles "key 'simulation.particle_spacing': the bodies make more than [0-9.e+]+ particles, the most that fit in simulation.max_memory = 4 GB"
+                  check ${bad}/too_many_particles.toml --set simulation.max_memory=4)
+ryushi_error_test(too_many_particles_machine "key 'simulation.particle_spacing': the bodies make more than [0-9.e+]+ particles, the most that fit in the machine's memory"
+                  check ${bad}/too_many_particles.toml)
 file(GLOB bad_cases ${bad}/*.toml)
 add_test(NAME regression.check_agrees_with_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_agrees.sh $<TARGET_FILE:ryushi> ${CMAKE_CURRENT_BINARY_DIR}/agree ${bad_cases})

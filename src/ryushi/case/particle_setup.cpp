@@ -1,8 +1,11 @@
 #include "ryushi/case/particle_setup.hpp"
 
+#include "ryushi/case/memory_estimate.hpp"
 #include "ryushi/kernels/lattice_constants.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "ryushi/geometry/body_generator.hpp"
 #include "ryushi/geometry/overlaps.hpp"
@@ -140,7 +143,19 @@ scheme::Context<dim> make_context(const io::CaseSpec& spec, ParticleStore<dim> p
 template <int dim>
 ParticleSetup<dim> build_particles(const io::CaseSpec& spec) {
   ParticleSetup<dim> setup;
-  setup.bodies = geometry::generate_bodies<dim>(spec, setup.particles);
+  const MemoryBudget budget = memory_budget(spec);
+  try {
+    setup.bodies =
+        geometry::generate_bodies<dim>(spec, setup.particles, static_cast<std::size_t>(budget.max_particles()));
+  } catch (const geometry::ParticleLimitError&) {
+    throw InputError(fmt::format(
+        "{}: key 'simulation.particle_spacing': the bodies make more than {:.4g} particles, the most that fit in {} "
+        "for this case's solvers ({:.3g} kB a particle there, case/memory_estimate.hpp); a larger spacing "
+        "(simulation.particle_spacing = {:g} m, or a body's spacing) makes fewer",
+        spec.file, budget.max_particles(), budget.limit_source,
+        budget.bytes(budget.max_particles()) / std::max(1.0, budget.max_particles()) / 1e3,
+        spec.simulation.particle_spacing));
+  }
   for (std::size_t b = 0; b < spec.bodies.size(); ++b)
     if (setup.bodies[b].total() == 0)
       throw InputError(fmt::format("{}: body '{}' generates no particle (shape smaller than its spacing?)",

@@ -95,8 +95,9 @@ Real place_line(const LineSegment<dim>& line, Kind kind, Real l0, ParticleBatch<
 }
 
 template <int dim>
-ParticleBatch<dim> shape_particles(const Shape<dim>& shape, const io::BodySpec& body, Real l0) {
+ParticleBatch<dim> shape_particles(const Shape<dim>& shape, const io::BodySpec& body, Real l0, std::size_t limit) {
   ParticleBatch<dim> out;
+  out.limit = limit;
   if (const auto* line = dynamic_cast<const LineSegment<dim>*>(&shape)) {
     if (body.placement != io::Placement::inside) throw InputError("a line cannot have placement 'outside'");
     place_line(*line, body.kind, l0, out);
@@ -127,7 +128,7 @@ ParticleBatch<dim> shape_particles(const Shape<dim>& shape, const io::BodySpec& 
 }  // namespace
 
 template <int dim>
-ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing) {
+ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing, std::size_t limit) {
   const std::string where = fmt::format("{}: body '{}'", body.source.where(), body.name);
   const auto fail = [&](std::string_view message) {
     throw InputError(fmt::format("{}: {}", where, message));
@@ -140,13 +141,18 @@ ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing
   if (body.shape) {
     const auto shape = make_shape<dim>(*body.shape, body.source);  // its errors name body.source
     try {
-      out = shape_particles<dim>(*shape, body, l0);
+      out = shape_particles<dim>(*shape, body, l0, limit);
+    } catch (const ParticleLimitError&) {
+      throw;
     } catch (const InputError& e) {
       fail(e.what());
     }
   } else {
     try {
       out = read_particle_csv<dim>(body.csv_file, l0, body.kind);
+      if (out.size() > limit) throw ParticleLimitError("more than " + std::to_string(limit) + " particles");
+    } catch (const ParticleLimitError&) {
+      throw;
     } catch (const InputError& e) {
       throw InputError(fmt::format("{} (csv_file of {})", e.what(), where));
     }
@@ -157,8 +163,8 @@ ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing
 
 template <int dim>
 GenerationReport generate_body(const io::BodySpec& body, int body_id, Real default_spacing,
-                               ParticleStore<dim>& store) {
-  ParticleBatch<dim> batch = body_particles<dim>(body, default_spacing);
+                               ParticleStore<dim>& store, std::size_t limit) {
+  ParticleBatch<dim> batch = body_particles<dim>(body, default_spacing, limit);
   std::optional<Vec<dim>> velocity;
   if (!body.initial_velocity.empty()) {
     try {
@@ -174,19 +180,23 @@ GenerationReport generate_body(const io::BodySpec& body, int body_id, Real defau
 }
 
 template <int dim>
-std::vector<GenerationReport> generate_bodies(const io::CaseSpec& spec, ParticleStore<dim>& store) {
+std::vector<GenerationReport> generate_bodies(const io::CaseSpec& spec, ParticleStore<dim>& store,
+                                              std::size_t max_particles) {
   std::vector<GenerationReport> reports;
-  for (std::size_t i = 0; i < spec.bodies.size(); ++i)
+  for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
+    const auto have = static_cast<std::size_t>(store.local_count());
+    const std::size_t limit = max_particles > have ? max_particles - have : 0;
     reports.push_back(
-        generate_body<dim>(spec.bodies[i], static_cast<int>(i), spec.simulation.particle_spacing, store));
+        generate_body<dim>(spec.bodies[i], static_cast<int>(i), spec.simulation.particle_spacing, store, limit));
+  }
   return reports;
 }
 
-template std::vector<GenerationReport> generate_bodies<2>(const io::CaseSpec&, ParticleStore<2>&);
-template std::vector<GenerationReport> generate_bodies<3>(const io::CaseSpec&, ParticleStore<3>&);
-template GenerationReport generate_body<2>(const io::BodySpec&, int, Real, ParticleStore<2>&);
-template GenerationReport generate_body<3>(const io::BodySpec&, int, Real, ParticleStore<3>&);
-template ParticleBatch<2> body_particles<2>(const io::BodySpec&, Real);
-template ParticleBatch<3> body_particles<3>(const io::BodySpec&, Real);
+template std::vector<GenerationReport> generate_bodies<2>(const io::CaseSpec&, ParticleStore<2>&, std::size_t);
+template std::vector<GenerationReport> generate_bodies<3>(const io::CaseSpec&, ParticleStore<3>&, std::size_t);
+template GenerationReport generate_body<2>(const io::BodySpec&, int, Real, ParticleStore<2>&, std::size_t);
+template GenerationReport generate_body<3>(const io::BodySpec&, int, Real, ParticleStore<3>&, std::size_t);
+template ParticleBatch<2> body_particles<2>(const io::BodySpec&, Real, std::size_t);
+template ParticleBatch<3> body_particles<3>(const io::BodySpec&, Real, std::size_t);
 
 }  // namespace ryushi::geometry

@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "ryushi/core/particle_store.hpp"
+#include <limits>
+
 #include "ryushi/geometry/particle_batch.hpp"
 #include "ryushi/io/case_spec.hpp"
 
@@ -34,25 +36,30 @@ namespace ryushi::geometry {
 
 /// Generate the particles of `body` (id `body_id`) into `store`. `default_spacing` is
 /// simulation.particle_spacing, used when body.spacing is 0. Throws InputError starting with
-/// body.source.where() on an invalid body (and leaves the store unchanged).
+/// body.source.where() on an invalid body (and leaves the store unchanged); ParticleLimitError
+/// when the body makes more than `limit` particles (checked as they are made).
 template <int dim>
 GenerationReport generate_body(const io::BodySpec& body, int body_id, Real default_spacing,
-                               ParticleStore<dim>& store);
+                               ParticleStore<dim>& store,
+                               std::size_t limit = std::numeric_limits<std::size_t>::max());
 
 /// Every body of the case in order (body id = index in spec.bodies), at
-/// simulation.particle_spacing by default; one report per body.
+/// simulation.particle_spacing by default; one report per body; ParticleLimitError when they
+/// make more than `max_particles` together.
 template <int dim>
-std::vector<GenerationReport> generate_bodies(const io::CaseSpec& spec, ParticleStore<dim>& store);
+std::vector<GenerationReport> generate_bodies(const io::CaseSpec& spec, ParticleStore<dim>& store,
+                                              std::size_t max_particles = std::numeric_limits<std::size_t>::max());
 
 /// The particles `generate_body` would add, without a store.
 template <int dim>
-ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing);
+ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing,
+                                  std::size_t limit = std::numeric_limits<std::size_t>::max());
 
-extern template GenerationReport generate_body<2>(const io::BodySpec&, int, Real, ParticleStore<2>&);
-extern template GenerationReport generate_body<3>(const io::BodySpec&, int, Real, ParticleStore<3>&);
-extern template std::vector<GenerationReport> generate_bodies<2>(const io::CaseSpec&, ParticleStore<2>&);
-extern template std::vector<GenerationReport> generate_bodies<3>(const io::CaseSpec&, ParticleStore<3>&);
-extern template ParticleBatch<2> body_particles<2>(const io::BodySpec&, Real);
-extern template ParticleBatch<3> body_particles<3>(const io::BodySpec&, Real);
+extern template GenerationReport generate_body<2>(const io::BodySpec&, int, Real, ParticleStore<2>&, std::size_t);
+extern template GenerationReport generate_body<3>(const io::BodySpec&, int, Real, ParticleStore<3>&, std::size_t);
+extern template std::vector<GenerationReport> generate_bodies<2>(const io::CaseSpec&, ParticleStore<2>&, std::size_t);
+extern template std::vector<GenerationReport> generate_bodies<3>(const io::CaseSpec&, ParticleStore<3>&, std::size_t);
+extern template ParticleBatch<2> body_particles<2>(const io::BodySpec&, Real, std::size_t);
+extern template ParticleBatch<3> body_particles<3>(const io::BodySpec&, Real, std::size_t);
 
 }  // namespace ryushi::geometry

@@ -3,21 +3,33 @@
 // one step (so a generator that throws leaves the store unchanged), and the GenerationReport
 // that says what was added.
 #include <array>
+#include <limits>
+#include <string>
 #include <optional>
 #include <vector>
 
+#include "ryushi/core/error.hpp"
 #include "ryushi/core/kind.hpp"
 #include "ryushi/core/particle_store.hpp"
 
 namespace ryushi::geometry {
+
+/// A batch grew past its limit (ParticleBatch::limit): the case makes more particles than its
+/// memory allows; the body generator adds which body and key.
+class ParticleLimitError : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 template <int dim>
 struct ParticleBatch {
   std::vector<Vec<dim>> positions;
   std::vector<Kind> kinds;
   std::vector<Real> spacings;  ///< field::Spacing of each particle (l0 of its arrangement)
+  std::size_t limit = std::numeric_limits<std::size_t>::max();  ///< the most particles it may hold
   std::size_t size() const { return positions.size(); }
   void push_back(const Vec<dim>& x, Kind k, Real spacing) {
+    if (positions.size() >= limit) throw ParticleLimitError("more than " + std::to_string(limit) + " particles");
     positions.push_back(x);
     kinds.push_back(k);
     spacings.push_back(spacing);

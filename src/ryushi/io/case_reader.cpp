@@ -70,6 +70,11 @@ SimulationSpec read_simulation(TableReader& t, const std::string& default_name, 
             fmt::format("component {} ({}) must exceed domain_min's ({})", i, s.domain_max[i],
                         s.domain_min[i]));
   s.gravity = t.optional_vector("gravity", dims::acceleration, d, Point(d, 0.0));
+  if (t.has("max_memory")) {
+    s.max_memory_gb = t.required_quantity("max_memory", dims::none);
+    t.check(*s.max_memory_gb > 0 && std::isfinite(*s.max_memory_gb), "max_memory",
+            fmt::format("must be > 0 (GB, a number; got {})", *s.max_memory_gb));
+  }
   if (t.has("max_speed")) {
     s.max_speed = t.required_quantity("max_speed", dims::velocity);
     t.check(*s.max_speed > 0, "max_speed", fmt::format("must be > 0 (got {})", *s.max_speed));

@@ -153,6 +153,8 @@ struct SimulationSpec {
   /// m/s: a particle faster than this stops the run as blown up; unset: blow_up_speed_factor
   /// times the case's own speed scale (case/particle_run.hpp)
   std::optional<Real> max_speed;
+  /// GB (1e9 bytes) the run may use; unset: the machine's memory (case/memory_estimate.hpp)
+  std::optional<Real> max_memory_gb;
 };
 
 struct CaseSpec {
