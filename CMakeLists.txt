@@ -14,6 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(RYUSHI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RYUSHI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RYUSHI_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RYUSHI_FUZZ "Build the libFuzzer target tests/fuzz (clang only, docs/fuzzing.md)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)

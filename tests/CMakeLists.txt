@@ -25,3 +25,6 @@ set_tests_properties(layers PROPERTIES LABELS "unit")
 
 # Regression tests: the CLI on every case under cases/, coarse.
 add_subdirectory(regression)
+
+# The fuzzer of the case reader, --set overrides and the CSV import.
+add_subdirectory(fuzz)

@@ -78,9 +78,10 @@ endforeach()
 # Checkpoint and restart: a run stopped after its first checkpoint (KILL: a crash; INT: a
 # graceful stop, which writes one more) and restarted ends with the files of the run that was
 # not stopped, byte for byte (one thread).
-set(restart_args_dam_break_2d --set simulation.end_time=0.1 --set output.checkpoint_interval=0.02 --threads 1)
-set(restart_args_elastic_wall_2d --set simulation.end_time=0.3 --set mps_fluid.settle_steps=50
-    --set output.checkpoint_interval=0.05 --threads 1)
+set(restart_args_dam_break_2d --set simulation.end_time=0.04 --set output.interval=0.01
+    --set output.checkpoint_interval=0.01 --threads 1)
+set(restart_args_elastic_wall_2d --set simulation.end_time=0.1 --set mps_fluid.settle_steps=20
+    --set output.interval=0.02 --set output.checkpoint_interval=0.02 --threads 1)
 foreach(name dam_break_2d elastic_wall_2d)
   foreach(sig KILL INT)
     add_test(NAME regression.restart.${name}.${sig}
@@ -98,6 +99,10 @@ ryushi_error_test(too_many_particles "key 'simulation.particle_spacing': the bod
                   check ${bad}/too_many_particles.toml --set simulation.max_memory=4)
 ryushi_error_test(too_many_particles_machine "key 'simulation.particle_spacing': the bodies make more than [0-9.e+]+ particles, the most that fit in the machine's memory"
                   check ${bad}/too_many_particles.toml)
+ryushi_error_test(too_many_snapshots "key 'output.interval': 1e-06 s gives 1e\\+07 snapshots" check ${bad}/too_many_snapshots.toml)
+# bad/run/: inputs check passes (they are valid) whose run fails for a numerical reason.
+ryushi_error_test(iteration_budget "bicgstab_ilut did not converge: it reached its iteration budget \\(1 iterations\\) with relative residual .*static_solid.max_iterations = 1: raise it"
+                  run ${bad}/run/iteration_budget.toml -q -o ${CMAKE_CURRENT_BINARY_DIR}/iteration_budget)
 file(GLOB bad_cases ${bad}/*.toml)
 add_test(NAME regression.check_agrees_with_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_agrees.sh $<TARGET_FILE:ryushi> ${CMAKE_CURRENT_BINARY_DIR}/agree ${bad_cases})

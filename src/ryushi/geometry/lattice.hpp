@@ -31,6 +31,9 @@ void for_each_lattice_point(const Vec<dim>& lo, const Vec<dim>& hi, const kernel
     points *= std::max(0.0, to - from + 1);
     if (!std::isfinite(from) || !std::isfinite(to) || points > max_points)
       throw InputError("geometry: the shape spans too many lattice points at this spacing");
+    // (Lattice indices as 64-bit integers: a shape so far from the origin, in spacings, has none.)
+    if (std::abs(from) > 1.0e18 || std::abs(to) > 1.0e18)
+      throw InputError("geometry: the shape lies too far from the origin for its spacing");
     k_lo[a] = static_cast<std::int64_t>(from);
     k_hi[a] = static_cast<std::int64_t>(to);
   }
