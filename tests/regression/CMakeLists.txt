@@ -77,16 +77,24 @@ foreach(sig INT TERM)
 endforeach()
 # Checkpoint and restart: a run stopped after its first checkpoint (KILL: a crash; INT: a
 # graceful stop, which writes one more) and restarted ends with the files of the run that was
-# not stopped, byte for byte (one thread).
+# not stopped, byte for byte: the fluid (1 and 2 threads), the fluid and a static solid, one
+# way and two way.
+set(restart_cases dam_break_2d dam_break_2d elastic_wall_2d elastic_wall_2d)
+set(restart_names dam_break_2d dam_break_2d_2threads elastic_wall_2d elastic_wall_2d_two_way)
 set(restart_args_dam_break_2d --set simulation.end_time=0.04 --set output.interval=0.01
     --set output.checkpoint_interval=0.01 --threads 1)
+set(restart_args_dam_break_2d_2threads --set simulation.end_time=0.04 --set output.interval=0.01
+    --set output.checkpoint_interval=0.01 --threads 2)
 set(restart_args_elastic_wall_2d --set simulation.end_time=0.1 --set mps_fluid.settle_steps=20
     --set output.interval=0.02 --set output.checkpoint_interval=0.02 --threads 1)
-foreach(name dam_break_2d elastic_wall_2d)
+set(restart_args_elastic_wall_2d_two_way ${restart_args_elastic_wall_2d} --set coupling.two_way=true)
+foreach(k RANGE 3)
+  list(GET restart_cases ${k} case)
+  list(GET restart_names ${k} name)
   foreach(sig KILL INT)
     add_test(NAME regression.restart.${name}.${sig}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${sig} $<TARGET_FILE:ryushi>
-                     ${PROJECT_SOURCE_DIR}/cases/${name}/case.toml ${CMAKE_CURRENT_BINARY_DIR}/restart_${name}_${sig}
+                     ${PROJECT_SOURCE_DIR}/cases/${case}/case.toml ${CMAKE_CURRENT_BINARY_DIR}/restart_${name}_${sig}
                      ${restart_args_${name}})
     set_tests_properties(regression.restart.${name}.${sig} PROPERTIES LABELS "regression")
   endforeach()
