@@ -108,6 +108,7 @@ ryushi_error_test(too_many_particles "key 'simulation.particle_spacing': the bod
 ryushi_error_test(too_many_particles_machine "key 'simulation.particle_spacing': the bodies make more than [0-9.e+]+ particles, the most that fit in the machine's memory"
                   check ${bad}/too_many_particles.toml)
 ryushi_error_test(too_many_snapshots "key 'output.interval': 1e-06 s gives 1e\\+07 snapshots" check ${bad}/too_many_snapshots.toml)
+ryushi_error_test(layers_overflow "key 'bodies.tank.wall_layers': must be in \\[0, 16\\] \\(got 2147483647\\)" check ${bad}/layers_overflow.toml)
 # bad/run/: inputs check passes (they are valid) whose run fails for a numerical reason.
 ryushi_error_test(iteration_budget "bicgstab_ilut did not converge: it reached its iteration budget \\(1 iterations\\) with relative residual .*static_solid.max_iterations = 1: raise it"
                   run ${bad}/run/iteration_budget.toml -q -o ${CMAKE_CURRENT_BINARY_DIR}/iteration_budget)

@@ -71,7 +71,9 @@ MpsFluidSettings read_mps_fluid_settings(io::TableReader& t) {
   s.restitution = t.optional_quantity("restitution", none, s.restitution);
   t.check(s.restitution >= 0 && s.restitution <= 1, "restitution", fmt::format("must be in [0, 1] (got {})", s.restitution));
   s.settle_steps = t.optional<int>("settle_steps", s.settle_steps);
-  t.check(s.settle_steps >= 0, "settle_steps", fmt::format("must be >= 0 (got {})", s.settle_steps));
+  t.check(s.settle_steps >= 0 && s.settle_steps <= 100000, "settle_steps",
+          fmt::format("must be in [0, 100000] (got {}): each is a full step before t = 0; a settled start takes "
+                      "hundreds", s.settle_steps));
   s.dynamic_stabilization = t.optional_quantity("dynamic_stabilization", none, s.dynamic_stabilization);
   t.check(s.dynamic_stabilization >= 0 && s.dynamic_stabilization <= 1.5, "dynamic_stabilization",
           fmt::format("must be in [0, 1.5] (in units of particle_spacing; got {})", s.dynamic_stabilization));

@@ -137,9 +137,11 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
   if (wall) {
     b.wall_layers = t.optional<int>("wall_layers", 2);
     b.dummy_layers = t.optional<int>("dummy_layers", 2);
-    t.check(b.wall_layers >= 0, "wall_layers", fmt::format("must be >= 0 (got {})", b.wall_layers));
-    t.check(b.dummy_layers >= 0, "dummy_layers",
-            fmt::format("must be >= 0 (got {})", b.dummy_layers));
+    // At most 16 each: the deepest neighbour of a wall particle is re <= 8 l0 away (mps.re_*).
+    t.check(b.wall_layers >= 0 && b.wall_layers <= 16, "wall_layers",
+            fmt::format("must be in [0, 16] (got {}): more layers than the largest radius, 8 l0, reaches", b.wall_layers));
+    t.check(b.dummy_layers >= 0 && b.dummy_layers <= 16, "dummy_layers",
+            fmt::format("must be in [0, 16] (got {}): more layers than the largest radius, 8 l0, reaches", b.dummy_layers));
     t.check(b.wall_layers + b.dummy_layers >= 1, "wall_layers",
             "wall_layers + dummy_layers must be at least 1");
   } else {
