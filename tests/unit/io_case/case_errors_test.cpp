@@ -95,7 +95,9 @@ TEST(CaseErrors, ValuesOutOfRange) {
   expect_error(replace(small_case, "max = [1, 0.6]", "max = [1, 0]"), "max = [1, 0]",
                "bodies.tank.shape.max", "must exceed min");
   const auto layers = replace(small_case, "placement = \"outside\"", "placement = \"outside\"\nwall_layers = -1");
-  expect_error(layers, "wall_layers", "bodies.tank.wall_layers", "must be >= 0");
+  expect_error(layers, "wall_layers", "bodies.tank.wall_layers", "must be in [0, 16] (got -1)");
+  const auto deep = replace(small_case, "placement = \"outside\"", "placement = \"outside\"\ndummy_layers = 17");
+  expect_error(deep, "dummy_layers", "bodies.tank.dummy_layers", "must be in [0, 16] (got 17)");
 }
 
 TEST(CaseErrors, WrongUnitNamesKeyGivenAndExpected) {
