@@ -67,9 +67,10 @@ void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& c)
   w.put<double>(c.time);
   w.put<std::int64_t>(c.step);
   w.put<std::int64_t>(c.snapshot);
-  for (const double v : {c.next_output, c.next_probe, c.next_checkpoint, c.speed_limit, c.first_limit}) w.put<double>(v);
-  w.put<std::uint8_t>(c.written);
-  w.put<std::uint8_t>(c.probed);
+  const RunLoop& l = c.loop;
+  for (const double v : {l.next_output, l.next_probe, l.next_checkpoint, l.speed_limit, l.first_limit}) w.put<double>(v);
+  w.put<std::uint8_t>(l.written);
+  w.put<std::uint8_t>(l.probed);
   w.put<std::uint64_t>(c.pvd.size());
   for (const auto& e : c.pvd) {
     w.put<double>(e.time);
@@ -126,9 +127,10 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path, const std::stri
   c.time = r.get<double>();
   c.step = r.get<std::int64_t>();
   c.snapshot = r.get<std::int64_t>();
-  for (double* v : {&c.next_output, &c.next_probe, &c.next_checkpoint, &c.speed_limit, &c.first_limit}) *v = r.get<double>();
-  c.written = r.get<std::uint8_t>() != 0;
-  c.probed = r.get<std::uint8_t>() != 0;
+  RunLoop& l = c.loop;
+  for (double* v : {&l.next_output, &l.next_probe, &l.next_checkpoint, &l.speed_limit, &l.first_limit}) *v = r.get<double>();
+  l.written = r.get<std::uint8_t>() != 0;
+  l.probed = r.get<std::uint8_t>() != 0;
   c.pvd.resize(get_count(r, 16));
   for (auto& e : c.pvd) {
     e.time = r.get<double>();

@@ -28,15 +28,21 @@ namespace ryushi::cases {
 inline constexpr std::uint32_t checkpoint_format_version = 1;
 inline constexpr const char* checkpoint_file_name = "checkpoint.ryushi";
 
+/// The time loop's cadence and flags, as the run keeps them and a checkpoint stores them.
+struct RunLoop {
+  double next_output = 0, next_probe = 0, next_checkpoint = 0;
+  double speed_limit = 0;  ///< the blow-up speed, fixed at the start
+  double first_limit = 0;  ///< the first step's limit (the time-step floor)
+  bool written = true, probed = true;  ///< the last step wrote a snapshot / sampled the probes
+};
+
 struct RunCheckpoint {
   std::string version;      ///< of ryushi
   std::string fingerprint;  ///< case_fingerprint()
   double time = 0;
   long step = 0;
   long snapshot = 0;        ///< snapshots written
-  double next_output = 0, next_probe = 0, next_checkpoint = 0;
-  double speed_limit = 0, first_limit = 0;
-  bool written = true, probed = true;
+  RunLoop loop;
   std::vector<io::PvdCollection::Entry> pvd;
   struct ProbeFile {
     std::string name;

@@ -249,7 +249,7 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
 
   const Real output_interval = spec_.output.interval > 0 ? spec_.output.interval : sim.end_time;
   const Real checkpoint_interval = spec_.output.checkpoint_interval;
-  Loop loop;
+  RunLoop loop;
   if (restart) {
     loop = resume_from(resumed);
     snapshot = resumed.snapshot;
@@ -365,7 +365,7 @@ void ParticleRun<dim>::resume_schemes(const std::pair<std::vector<std::pair<std:
 }
 
 template <int dim>
-RunCheckpoint ParticleRun<dim>::checkpoint_of(const Loop& loop, long snapshot, const io::PvdCollection& pvd,
+RunCheckpoint ParticleRun<dim>::checkpoint_of(const RunLoop& loop, long snapshot, const io::PvdCollection& pvd,
                                               const std::vector<io::CsvSeries>& probe_files) const {
   RunCheckpoint c;
   c.version = RYUSHI_VERSION;
@@ -373,13 +373,7 @@ RunCheckpoint ParticleRun<dim>::checkpoint_of(const Loop& loop, long snapshot, c
   c.time = ctx_.time;
   c.step = ctx_.step;
   c.snapshot = snapshot;
-  c.next_output = loop.next_output;
-  c.next_probe = loop.next_probe;
-  c.next_checkpoint = loop.next_checkpoint;
-  c.speed_limit = loop.speed_limit;
-  c.first_limit = loop.first_limit;
-  c.written = loop.written;
-  c.probed = loop.probed;
+  c.loop = loop;
   c.pvd = pvd.entries();
   for (std::size_t p = 0; p < probes_.size(); ++p)
     c.probes.push_back({probes_[p]->name(), probe_files[p].rows(), probe_files[p].bytes()});
@@ -391,7 +385,7 @@ RunCheckpoint ParticleRun<dim>::checkpoint_of(const Loop& loop, long snapshot, c
 }
 
 template <int dim>
-typename ParticleRun<dim>::Loop ParticleRun<dim>::resume_from(const RunCheckpoint& c) {
+RunLoop ParticleRun<dim>::resume_from(const RunCheckpoint& c) {
   try {
     ctx_.particles.restore_raw(c.local_count, c.next_id, c.fields);
   } catch (const Error& e) {
@@ -400,15 +394,7 @@ typename ParticleRun<dim>::Loop ParticleRun<dim>::resume_from(const RunCheckpoin
   ctx_.time = c.time;
   ctx_.step = c.step;
   resume_schemes({c.schemes, c.couplings});
-  Loop loop;
-  loop.next_output = c.next_output;
-  loop.next_probe = c.next_probe;
-  loop.next_checkpoint = c.next_checkpoint;
-  loop.speed_limit = c.speed_limit;
-  loop.first_limit = c.first_limit;
-  loop.written = c.written;
-  loop.probed = c.probed;
-  return loop;
+  return c.loop;
 }
 
 template class ParticleRun<2>;

@@ -44,22 +44,15 @@ class ParticleRun final : public Simulation {
   const scheme::Context<dim>& context() const { return ctx_; }
 
  private:
-  /// The time loop's cadence and flags (kept in checkpoints).
-  struct Loop {
-    Real next_output = 0, next_probe = 0, next_checkpoint = 0;
-    Real speed_limit = 0;  ///< blow_up_speed() at the start
-    Real first_limit = 0;  ///< the first step's limit (time_step_floor_fraction)
-    bool written = true, probed = true;  ///< the last step wrote a snapshot / sampled the probes
-  };
   using States = std::vector<std::pair<std::string, scheme::SchemeState>>;
   /// Every scheme's and coupling's checkpoint_state(), by name.
   std::pair<States, States> state_of_schemes() const;
   /// Every scheme's and coupling's resume() with its state.
   void resume_schemes(const std::pair<States, States>& states);
-  RunCheckpoint checkpoint_of(const Loop& loop, long snapshot, const io::PvdCollection& pvd,
+  RunCheckpoint checkpoint_of(const RunLoop& loop, long snapshot, const io::PvdCollection& pvd,
                               const std::vector<io::CsvSeries>& probe_files) const;
   /// The particles, clock and schemes of `c`; its loop state.
-  Loop resume_from(const RunCheckpoint& c);
+  RunLoop resume_from(const RunCheckpoint& c);
   /// The smallest stable_time_step of the transient schemes now.
   Real stable_limit() const;
   /// The step from now under `limit` (the fixed step, or stable_limit()), landing on end_time

@@ -29,17 +29,22 @@ namespace {
 
 std::string system_error_text(int error) { return std::strerror(error); }
 
+/// The header row: the column names, quoted where needed, and a newline.
+std::string header_line(const std::vector<std::string>& columns) {
+  std::string header;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) header += ',';
+    header += csv_quote(columns[c]);
+  }
+  return header + '\n';
+}
+
 }  // namespace
 
 CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> columns)
     : path_(std::move(path)), columns_(std::move(columns)) {
   if (columns_.empty()) throw Error("CSV series '" + path_.string() + "': no columns");
-  std::string header;
-  for (std::size_t c = 0; c < columns_.size(); ++c) {
-    if (c) header += ',';
-    header += csv_quote(columns_[c]);
-  }
-  header += '\n';
+  const std::string header = header_line(columns_);
   write_text_atomically(path_, header);
   open_file();
   bytes_ = header.size();
@@ -48,12 +53,7 @@ CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> column
 CsvSeries::CsvSeries(std::filesystem::path path, std::vector<std::string> columns, std::size_t rows,
                      std::size_t bytes)
     : path_(std::move(path)), columns_(std::move(columns)) {
-  std::string header;
-  for (std::size_t c = 0; c < columns_.size(); ++c) {
-    if (c) header += ',';
-    header += csv_quote(columns_[c]);
-  }
-  header += '\n';
+  const std::string header = header_line(columns_);
   std::error_code ec;
   const auto size = std::filesystem::file_size(path_, ec);
   if (ec || size < bytes || bytes < header.size())

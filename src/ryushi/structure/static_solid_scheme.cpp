@@ -242,15 +242,15 @@ void StaticSolidScheme<dim>::build(scheme::Context<dim>& ctx) {
   // Where something moves the solid's particles (a two-way coupling), the bonds, loads and
   // system are those of the reference configuration: built with the particles put back there.
   auto& store = ctx.particles;
-  const bool moved = store.template has<field::ReferencePosition>();
-  if (moved) std::swap(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
-  try {
-    build_at_reference(ctx);
-  } catch (...) {
-    if (moved) std::swap(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
-    throw;
-  }
-  if (moved) std::swap(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
+  if (!store.template has<field::ReferencePosition>()) return build_at_reference(ctx);
+  // Swapped back on the way out, also when the build throws.
+  struct Swapped {
+    std::vector<Vec<dim>>& a;
+    std::vector<Vec<dim>>& b;
+    Swapped(std::vector<Vec<dim>>& x, std::vector<Vec<dim>>& y) : a(x), b(y) { a.swap(b); }
+    ~Swapped() { a.swap(b); }
+  } swapped(store.template get<ryushi::field::Position>(), store.template get<field::ReferencePosition>());
+  build_at_reference(ctx);
 }
 
 template <int dim>
