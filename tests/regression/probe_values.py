@@ -8,7 +8,9 @@ probe_values.py write RUN_DIR EXPECTED.csv TOLERANCE WHY [PROBE:COLUMN@ROW ...]
 
 EXPECTED.csv: probe,column,time,value,tolerance,why (lines starting with # are comments). A value
 is compared at the row of the same time; |measured - expected| <= tolerance * max(|expected|, floor),
-floor = 1e-12 x the largest |expected| of that probe column (a value that is zero to round-off).
+floor = 1e-6 x the largest |expected| of that probe column: a value that is zero to round-off
+(the tip of an unloaded plate, 1e-17 m beside 3e-4 m later) is compared to tolerance x 1e-6 x
+that largest, some 40 double-precision round-offs of it, not to its own noise.
 """
 import csv
 import sys
@@ -39,7 +41,7 @@ def check(run_dir, expected_file):
             failures.append(f"{e['probe']}.{e['column']}: no row at t = {t:g} s")
             continue
         got = match[0][column]
-        scale = max(abs(value), 1e-12 * largest[(e["probe"], e["column"])])
+        scale = max(abs(value), 1e-6 * largest[(e["probe"], e["column"])])
         count += 1
         if not abs(got - value) <= tol * scale:
             failures.append(f"{e['probe']}.{e['column']} at t = {t:g} s: {got!r}, expected {value!r} "

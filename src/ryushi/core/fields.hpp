@@ -53,5 +53,17 @@ struct Divergence : ScalarField<Real> { static constexpr std::string_view label 
 /// The force other physics exert on the particle (N; N/m per unit thickness in 2D): written by
 /// a coupling (fsi/), taken as a load by the structure schemes.
 struct ExternalForce : VectorField { static constexpr std::string_view label = "external_force"; };
+/// The sum of the outward unit normals of the edges of its body's shape a particle lies on
+/// (conforming arrangements, geometry/conforming_arrangement.hpp): a unit normal on an edge,
+/// the sum of the two edges' at a corner, zero inside and where BoundaryPlace is unknown.
+struct BoundaryNormal : VectorField { static constexpr std::string_view label = "boundary_normal"; };
+/// Where a particle lies in its body's shape (values in boundary_place below).
+struct BoundaryPlace : ScalarField<std::uint8_t> { static constexpr std::string_view label = "boundary_place"; };
+namespace boundary_place {
+inline constexpr std::uint8_t unknown = 0;  ///< a lattice or CSV body: the solvers detect surfaces
+inline constexpr std::uint8_t inside = 1;
+inline constexpr std::uint8_t edge = 2;
+inline constexpr std::uint8_t corner = 3;   ///< on two edges
+}  // namespace boundary_place
 
 }  // namespace ryushi::field

@@ -6,6 +6,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/geometry/box.hpp"
+#include "ryushi/geometry/conforming_arrangement.hpp"
 #include "ryushi/geometry/lattice.hpp"
 #include "ryushi/geometry/line_segment.hpp"
 #include "ryushi/geometry/particle_csv.hpp"
@@ -141,7 +142,17 @@ ParticleBatch<dim> body_particles(const io::BodySpec& body, Real default_spacing
   if (body.shape) {
     const auto shape = make_shape<dim>(*body.shape, body.source);  // its errors name body.source
     try {
-      out = shape_particles<dim>(*shape, body, l0, limit);
+      if (body.arrangement == io::Arrangement::conforming) {
+        if constexpr (dim == 2) {
+          Vec<2> offset = Vec<2>::Constant(0.5);
+          if (!body.lattice_offset.empty()) offset = to_vec<2>(body.lattice_offset, "lattice_offset");
+          out = conforming_particles(*body.shape, body.kind, l0, offset, limit);
+        } else {
+          fail("arrangement 'conforming' is 2D only");
+        }
+      } else {
+        out = shape_particles<dim>(*shape, body, l0, limit);
+      }
     } catch (const ParticleLimitError&) {
       throw;
     } catch (const InputError& e) {
@@ -174,8 +185,10 @@ GenerationReport generate_body(const io::BodySpec& body, int body_id, Real defau
     }
   }
   GenerationReport report = append_batch(batch, body_id, velocity, store);
-  // Shapes: every particle has the body's spacing (a line: its adjusted one). CSV: the default.
-  report.spacing = body.shape ? batch.spacings.front() : (body.spacing > 0 ? body.spacing : default_spacing);
+  // Lattice shapes: every particle has the body's spacing (a line: its adjusted one). CSV: the default.
+  // (Conforming arrangements: their nominal spacing, every particle's is at most that.)
+  const bool lattice = body.shape && body.arrangement == io::Arrangement::lattice;
+  report.spacing = lattice ? batch.spacings.front() : (body.spacing > 0 ? body.spacing : default_spacing);
   return report;
 }
 

@@ -26,6 +26,10 @@ struct ParticleBatch {
   std::vector<Vec<dim>> positions;
   std::vector<Kind> kinds;
   std::vector<Real> spacings;  ///< field::Spacing of each particle (l0 of its arrangement)
+  /// field::BoundaryNormal and field::BoundaryPlace of each particle; empty when the
+  /// arrangement does not know its boundary (a lattice, a CSV file).
+  std::vector<Vec<dim>> normals;
+  std::vector<std::uint8_t> places;
   std::size_t limit = std::numeric_limits<std::size_t>::max();  ///< the most particles it may hold
   std::size_t size() const { return positions.size(); }
   void push_back(const Vec<dim>& x, Kind k, Real spacing) {
@@ -34,6 +38,13 @@ struct ParticleBatch {
     kinds.push_back(k);
     spacings.push_back(spacing);
   }
+  /// A particle of an arrangement that knows its boundary (field::BoundaryNormal, BoundaryPlace).
+  void push_back(const Vec<dim>& x, Kind k, Real spacing, const Vec<dim>& normal, std::uint8_t place) {
+    push_back(x, k, spacing);
+    normals.push_back(normal);
+    places.push_back(place);
+  }
+  bool knows_boundary() const { return !places.empty(); }
 };
 
 /// What one body added to a store: particles [first, first + total()).
@@ -52,7 +63,8 @@ struct GenerationReport {
 };
 
 /// Append `batch` as local particles of body `body_id`. Always writes field::Spacing (added to
-/// the store if absent); writes field::Velocity = `velocity` when given (added if absent).
+/// the store if absent); field::BoundaryNormal and BoundaryPlace when the batch knows its
+/// boundary or the store has them (unknown for a batch that does not); writes field::Velocity = `velocity` when given (added if absent).
 template <int dim>
 GenerationReport append_batch(const ParticleBatch<dim>& batch, int body_id,
                               const std::optional<Vec<dim>>& velocity, ParticleStore<dim>& store) {
@@ -74,6 +86,15 @@ GenerationReport append_batch(const ParticleBatch<dim>& batch, int body_id,
     body[i] = body_id;
     spacing[i] = batch.spacings[static_cast<std::size_t>(p)];
     ++report.counts[static_cast<std::size_t>(kind[i])];
+  }
+  if (batch.knows_boundary() || store.template has<field::BoundaryPlace>()) {
+    auto& normal = store.template add<field::BoundaryNormal>();
+    auto& place = store.template add<field::BoundaryPlace>();
+    for (Index p = 0; p < n; ++p) {
+      const auto k = static_cast<std::size_t>(p);
+      normal[report.first + p] = batch.knows_boundary() ? batch.normals[k] : Vec<dim>::Zero();
+      place[report.first + p] = batch.knows_boundary() ? batch.places[k] : field::boundary_place::unknown;
+    }
   }
   if (velocity) {
     auto& v = store.template get<field::Velocity>();

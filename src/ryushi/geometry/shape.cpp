@@ -4,6 +4,7 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/geometry/annulus.hpp"
+#include "ryushi/geometry/arc.hpp"
 #include "ryushi/geometry/ball.hpp"
 #include "ryushi/geometry/box.hpp"
 #include "ryushi/geometry/cylinder.hpp"
@@ -33,6 +34,7 @@ std::string_view shape_name(const io::ShapeSpec& spec, int dim) {
     std::string_view operator()(const io::CylinderShape&) const { return "cylinder"; }
     std::string_view operator()(const io::HalfSpaceShape&) const { return "half_space"; }
     std::string_view operator()(const io::LineShape&) const { return "line"; }
+    std::string_view operator()(const io::ArcShape&) const { return "arc"; }
   };
   return std::visit(Visitor{dim}, spec);
 }
@@ -63,7 +65,8 @@ struct ShapeBuilder {
   }
   Ptr operator()(const io::AnnulusShape& s) const {
     if constexpr (dim == 2) {
-      return std::make_unique<Annulus>(to_vec<2>(s.center, "center"), s.inner_radius, s.outer_radius);
+      return std::make_unique<Annulus>(to_vec<2>(s.center, "center"), s.inner_radius, s.outer_radius, s.start_angle,
+                                       s.sweep);
     } else {
       wrong_dimension("annulus", 2);
     }
@@ -78,6 +81,13 @@ struct ShapeBuilder {
   }
   Ptr operator()(const io::HalfSpaceShape& s) const {
     return std::make_unique<HalfSpace<dim>>(to_vec<dim>(s.point, "point"), to_vec<dim>(s.normal, "normal"));
+  }
+  Ptr operator()(const io::ArcShape& s) const {
+    if constexpr (dim == 2) {
+      return std::make_unique<Arc>(to_vec<2>(s.center, "center"), s.radius, s.start_angle, s.sweep);
+    } else {
+      wrong_dimension("arc", 2);
+    }
   }
   Ptr operator()(const io::LineShape& s) const {
     return std::make_unique<LineSegment<dim>>(to_vec<dim>(s.start, "start"), to_vec<dim>(s.end, "end"));

@@ -18,6 +18,16 @@ void reject(TableReader& t, std::string_view key, const std::string& why) {
   if (t.has(key)) t.fail(key, why);
 }
 
+/// Every edge of the polygon is parallel to an axis.
+bool axis_aligned(const PolygonShape& p) {
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+    const Point& a = p.vertices[i];
+    const Point& b = p.vertices[(i + 1) % p.vertices.size()];
+    if (a[0] != b[0] && a[1] != b[1]) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void check_name(const TableReader& parent, const std::string& name) {
@@ -124,8 +134,36 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
                     : kernels::Packing::square;
   }
 
+  // Arrangement: a solid whose shape has curved or slanted edges is conforming by default and
+  // cannot be a lattice (its staircase surface has no normals the solver could use).
+  const bool curved = b.shape && (std::holds_alternative<BallShape>(*b.shape) ||
+                                  std::holds_alternative<AnnulusShape>(*b.shape) ||
+                                  (std::holds_alternative<PolygonShape>(*b.shape) &&
+                                   !axis_aligned(std::get<PolygonShape>(*b.shape))));
+  const bool conforming_default = b.kind == Kind::solid && curved && d == 2;
+  const std::string arrangement =
+      t.optional_choice("arrangement", {"lattice", "conforming"}, conforming_default ? "conforming" : "lattice");
+  b.arrangement = arrangement == "conforming" ? Arrangement::conforming : Arrangement::lattice;
+  if (b.arrangement == Arrangement::conforming) {
+    const bool shaped = b.shape && (std::holds_alternative<BoxShape>(*b.shape) ||
+                                    std::holds_alternative<PolygonShape>(*b.shape) ||
+                                    std::holds_alternative<BallShape>(*b.shape) ||
+                                    std::holds_alternative<AnnulusShape>(*b.shape));
+    t.check(d == 2 && shaped, "arrangement",
+            "'conforming' is for 2D rectangle, polygon, circle and annulus shapes");
+    t.check(b.kind == Kind::solid || b.kind == Kind::fluid, "arrangement",
+            fmt::format("'conforming' is for solid and fluid bodies, not {}", to_string(b.kind)));
+  } else if (b.kind == Kind::solid && curved && t.has("arrangement")) {
+    t.fail("arrangement",
+           fmt::format("a solid {} on the lattice has a staircase for a surface, whose steps the solver takes for "
+                       "faces (a deflection several times too large); use arrangement = 'conforming' (the default)",
+                       shape_type(*b.shape, d)));
+  }
+
   const std::string placement = t.optional_choice("placement", {"inside", "outside"}, "inside");
   b.placement = placement == "outside" ? Placement::outside : Placement::inside;
+  t.check(b.placement == Placement::inside || b.arrangement == Arrangement::lattice, "placement",
+          "a conforming arrangement fills its shape: placement must be 'inside'");
   if (b.placement == Placement::outside) {
     t.check(wall, "placement", fmt::format("'outside' (a tank around the shape) is only for wall "
                                            "bodies, not {}", to_string(b.kind)));
@@ -169,6 +207,11 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
   }
 
   b.initial_velocity = t.optional_vector("initial_velocity", dims::velocity, d, {});
+  if (t.has("bonded_to")) {
+    t.check(b.kind == Kind::solid, "bonded_to", fmt::format("only solid bodies are bonded, not {}", to_string(b.kind)));
+    b.bonded_to = t.required<std::vector<std::string>>("bonded_to");
+    b.bonded_to_source = t.ref("bonded_to");
+  }
   t.finish();
   return b;
 }

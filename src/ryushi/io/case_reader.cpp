@@ -151,12 +151,6 @@ void read_typed_keys(TableReader& t, const TypeSchema& schema, int dimension,
   }
 }
 
-std::vector<std::string> body_names(const CaseSpec& spec) {
-  std::vector<std::string> names;
-  for (const auto& b : spec.bodies) names.push_back(b.name);
-  return names;
-}
-
 /// The keys every [boundary.NAME] and [probes.NAME] table has: `type` (one of `types`), `region`,
 /// and the type's own keys from the registry.
 template <class Spec>
@@ -167,7 +161,7 @@ Spec read_typed_entry(const std::string& name, TableReader& t, const CaseSpec& s
   e.source = t.ref();
   e.type = t.required_choice("type", type_names(types));
   TableReader region = t.required_table("region");
-  e.region = read_region(region, spec.simulation.dimension, body_names(spec));
+  e.region = read_region(region, spec.simulation.dimension, spec.bodies);
   read_typed_keys(t, *find_type(types, e.type), spec.simulation.dimension, e.values, e.options);
   return e;
 }
@@ -330,6 +324,16 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
     }
     if (spec.bodies.empty())
       throw InputError(t.ref().where() + ": no bodies: a case needs at least one [bodies.NAME]");
+    for (const auto& b : spec.bodies)
+      for (const auto& other : b.bonded_to) {
+        const auto it = std::find_if(spec.bodies.begin(), spec.bodies.end(),
+                                     [&](const BodySpec& x) { return x.name == other; });
+        if (it == spec.bodies.end() || it->kind != Kind::solid || it->name == b.name)
+          throw InputError(fmt::format("{}: {}", b.bonded_to_source.where(),
+                                       it == spec.bodies.end() ? fmt::format("no body '{}'", other)
+                                       : it->name == b.name    ? std::string("a body is bonded to itself already")
+                                                               : fmt::format("body '{}' is not solid", other)));
+      }
   }
   if (auto t = top.optional_table("boundary"))
     for (auto& [name, b] : t->sub_tables()) {

@@ -11,6 +11,8 @@ namespace ryushi::io {
 
 namespace {
 
+constexpr Real pi = 3.14159265358979323846;
+
 Real norm(const Point& p) {
   Real s = 0;
   for (Real v : p) s += v * v;
@@ -83,6 +85,52 @@ PolygonShape read_polygon(TableReader& t) {
 
 }  // namespace
 
+std::vector<ShapeEdge> shape_edges(const ShapeSpec& shape, int dimension) {
+  std::vector<ShapeEdge> out;
+  if (dimension != 2) return out;
+  const auto straight = [&](std::string name, const Point& a, const Point& b, Point normal) {
+    out.push_back({EdgeSpec{std::move(name), std::move(normal), 0, {}}, LineShape{a, b}});
+  };
+  const auto arc = [&](std::string name, const Point& c, Real r, Real start, Real sweep, int radial) {
+    out.push_back({EdgeSpec{std::move(name), {}, radial, c}, ArcShape{c, r, start, sweep}});
+  };
+  if (const auto* b = std::get_if<BoxShape>(&shape)) {
+    const Real x0 = b->min[0], y0 = b->min[1], x1 = b->max[0], y1 = b->max[1];
+    straight("xmin", {x0, y0}, {x0, y1}, {-1, 0});
+    straight("xmax", {x1, y0}, {x1, y1}, {1, 0});
+    straight("ymin", {x0, y0}, {x1, y0}, {0, -1});
+    straight("ymax", {x0, y1}, {x1, y1}, {0, 1});
+  } else if (const auto* p = std::get_if<PolygonShape>(&shape)) {
+    const auto& v = p->vertices;
+    const std::size_t n = v.size();
+    Real area = 0;
+    for (std::size_t i = 0; i < n; ++i) area += cross({0, 0}, v[i], v[(i + 1) % n]);
+    const Real turn = area > 0 ? 1 : -1;  // counter-clockwise: the outward normal is (dy, -dx)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point& a = v[i];
+      const Point& b = v[(i + 1) % n];
+      const Real len = distance(a, b);
+      straight(std::to_string(i), a, b, {turn * (b[1] - a[1]) / len, -turn * (b[0] - a[0]) / len});
+    }
+  } else if (const auto* c = std::get_if<BallShape>(&shape)) {
+    arc("boundary", c->center, c->radius, 0, 2 * pi, 1);
+  } else if (const auto* a = std::get_if<AnnulusShape>(&shape)) {
+    arc("inner", a->center, a->inner_radius, a->start_angle, a->sweep, -1);
+    arc("outer", a->center, a->outer_radius, a->start_angle, a->sweep, 1);
+    if (a->sector()) {
+      const auto radial_edge = [&](std::string name, Real angle, Real side) {
+        const Real cs = std::cos(angle), sn = std::sin(angle);
+        const Point& o = a->center;
+        straight(std::move(name), {o[0] + a->inner_radius * cs, o[1] + a->inner_radius * sn},
+                 {o[0] + a->outer_radius * cs, o[1] + a->outer_radius * sn}, {side * sn, -side * cs});
+      };
+      radial_edge("start", a->start_angle, 1);
+      radial_edge("end", a->start_angle + a->sweep, -1);
+    }
+  }
+  return out;
+}
+
 std::string shape_type(const ShapeSpec& shape, int dimension) {
   return std::visit(
       [&](const auto& s) -> std::string {
@@ -94,6 +142,7 @@ std::string shape_type(const ShapeSpec& shape, int dimension) {
         if constexpr (std::is_same_v<S, CylinderShape>) return "cylinder";
         if constexpr (std::is_same_v<S, HalfSpaceShape>) return "half_space";
         if constexpr (std::is_same_v<S, LineShape>) return "line";
+        if constexpr (std::is_same_v<S, ArcShape>) return "arc";
       },
       shape);
 }
@@ -127,6 +176,13 @@ ShapeSpec read_shape(TableReader& t, int dimension) {
             fmt::format("must be > 0 (got {}; use a circle for a full disc)", s.inner_radius));
     t.check(s.outer_radius > s.inner_radius, "outer_radius",
             fmt::format("must exceed inner_radius {} (got {})", s.inner_radius, s.outer_radius));
+    if (t.has("angles")) {
+      const Point a = t.required_vector("angles", dims::none, 2);
+      t.check(std::isfinite(a[0]) && std::isfinite(a[1]) && a[0] < a[1] && a[1] - a[0] <= 360, "angles",
+              fmt::format("[start, end] in degrees with start < end <= start + 360 (got [{}, {}])", a[0], a[1]));
+      s.start_angle = a[0] * pi / 180;
+      s.sweep = (a[1] - a[0]) * pi / 180;
+    }
     shape = s;
   } else if (type == "cylinder") {
     check_dimension(t, type, 3, d);
@@ -157,16 +213,36 @@ ShapeSpec read_shape(TableReader& t, int dimension) {
   return shape;
 }
 
-RegionSpec read_region(TableReader& t, int dimension,
-                       const std::vector<std::string>& body_names) {
+RegionSpec read_region(TableReader& t, int dimension, const std::vector<BodySpec>& bodies) {
+  std::vector<std::string> body_names;
+  for (const auto& b : bodies) body_names.push_back(b.name);
   RegionSpec r;
   r.source = t.ref();
-  if (auto s = t.optional_table("shape")) {
+  if (t.has("edge")) {
+    t.check(!t.has("shape"), "shape", "give either shape or edge, not both");
+    r.bodies = t.optional<std::vector<std::string>>("bodies", {});
+    t.check(r.bodies.size() == 1, "edge", "an edge belongs to one body: give bodies = [\"NAME\"]");
+    const auto body = std::find_if(bodies.begin(), bodies.end(), [&](const BodySpec& b) { return b.name == r.bodies[0]; });
+    t.check(body != bodies.end(), "bodies", fmt::format("no body '{}' (bodies: {})", r.bodies[0], join(body_names)));
+    t.check(body->shape.has_value(), "edge", fmt::format("body '{}' has no shape (a csv_file) and so no named edges", body->name));
+    const std::string name = t.required<std::string>("edge");
+    const auto edges = shape_edges(*body->shape, dimension);
+    const auto e = std::find_if(edges.begin(), edges.end(), [&](const ShapeEdge& x) { return x.spec.name == name; });
+    if (e == edges.end()) {
+      std::vector<std::string> names;
+      for (const auto& x : edges) names.push_back(x.spec.name);
+      t.fail("edge", fmt::format("shape '{}' has no edge '{}' (edges: {})", shape_type(*body->shape, dimension), name,
+                                 names.empty() ? "none" : join(names)));
+    }
+    r.shape = e->piece;
+    r.edge = e->spec;
+  }
+  if (auto s = r.edge ? std::nullopt : t.optional_table("shape")) {
     r.shape = read_shape(*s, dimension);
     s->check(!std::holds_alternative<LineShape>(*r.shape), "type",
              "a line encloses no particles and cannot be a region");
   }
-  r.bodies = t.optional<std::vector<std::string>>("bodies", {});
+  if (!r.edge) r.bodies = t.optional<std::vector<std::string>>("bodies", {});
   for (const auto& b : r.bodies)
     if (std::find(body_names.begin(), body_names.end(), b) == body_names.end()) {
       const std::string near = closest_match(b, body_names);

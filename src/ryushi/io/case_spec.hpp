@@ -32,24 +32,44 @@ struct SourceRef {
 struct BoxShape { Point min, max; };                      ///< "rectangle" (2D) / "box" (3D)
 struct PolygonShape { std::vector<Point> vertices; };     ///< "polygon" (2D): simple polygon
 struct BallShape { Point center; Real radius = 0; };      ///< "circle" (2D) / "sphere" (3D)
-struct AnnulusShape { Point center; Real inner_radius = 0, outer_radius = 0; };  ///< "annulus" (2D)
+/// "annulus" (2D): the ring inner_radius <= |x - c| <= outer_radius; with `sweep` < 2 pi the
+/// sector of it between the polar angles start_angle and start_angle + sweep (radians).
+struct AnnulusShape {
+  Point center;
+  Real inner_radius = 0, outer_radius = 0;
+  Real start_angle = 0, sweep = 2 * 3.14159265358979323846;
+  bool sector() const { return sweep < 2 * 3.14159265358979323846; }
+};
 /// "cylinder" (3D): base centre, axis direction, height; inner_radius > 0 makes a tube.
 struct CylinderShape { Point center; Point axis; Real radius = 0, height = 0, inner_radius = 0; };
 /// "half_space": the points x with (x - point) . normal >= 0.
 struct HalfSpaceShape { Point point, normal; };
 /// "line": a straight row of particles from start to end (thin-walled structures).
 struct LineShape { Point start, end; };
+/// An arc of a circle (2D), for regions only: a body's `edge` (RegionSpec::edge) that is
+/// curved. Angles in radians; sweep = 2 pi is the whole circle.
+struct ArcShape { Point center; Real radius = 0, start_angle = 0, sweep = 2 * 3.14159265358979323846; };
 
 using ShapeSpec = std::variant<BoxShape, PolygonShape, BallShape, AnnulusShape, CylinderShape,
-                               HalfSpaceShape, LineShape>;
+                               HalfSpaceShape, LineShape, ArcShape>;
 
 /// A region selects particles for boundary conditions and probes: inside a shape (if any),
 /// belonging to one of `bodies` (if given) and of one of `kinds` (if given).
+/// `edge` (a named edge or arc of one body's shape) makes `shape` that piece (a LineShape or
+/// ArcShape, resolved when the case is read) and `bodies` that body, and gives the edge's
+/// outward normal to the boundary conditions that need one (a traction).
+struct EdgeSpec {
+  std::string name;     ///< as written: "inner", "xmax", "2", ...
+  Point normal;         ///< straight edge: its outward unit normal; empty for an arc
+  int radial = 0;       ///< arc: +1 outward normal radial from `center`, -1 towards it
+  Point center;         ///< arc: its centre
+};
 struct RegionSpec {
   std::optional<ShapeSpec> shape;
   std::vector<std::string> bodies;
   std::vector<Kind> kinds;
   SourceRef source;
+  std::optional<EdgeSpec> edge;
 };
 
 // --- materials ---------------------------------------------------------------------------------
@@ -70,6 +90,11 @@ enum class Placement {
   inside,   ///< lattice points inside the shape (fluid, solid, or a wall block)
   outside,  ///< wall layers, then dummy layers, outside the shape's boundary (a tank)
 };
+/// How the particles of a shape lie (geometry/conforming_arrangement.hpp).
+enum class Arrangement {
+  lattice,     ///< the points of the global lattice inside the shape (curved edges: a staircase)
+  conforming,  ///< rows on every edge and arc, the interior mapped or polar; normals from the shape
+};
 
 struct BodySpec {
   std::string name;
@@ -81,10 +106,15 @@ struct BodySpec {
   Point lattice_offset;          ///< in units of spacing; default 0.5 in every direction
   kernels::Packing lattice = kernels::Packing::square;  ///< square/cubic or hexagonal/fcc (shapes only)
   Placement placement = Placement::inside;
+  Arrangement arrangement = Arrangement::lattice;
   int wall_layers = 0;           ///< wall particles next to the boundary
   int dummy_layers = 0;          ///< dummy particles behind the wall layers
   std::vector<std::string> open_sides;  ///< box/rectangle shells: "xmin", "xmax", "ymin", ... left open
   Point initial_velocity;        ///< m/s; empty = zero
+  /// Solid bodies this one is bonded to where they touch (bonds across the interface, as
+  /// within a body); the relation is symmetric. Other solid bodies stay apart.
+  std::vector<std::string> bonded_to;
+  SourceRef bonded_to_source;
   SourceRef source;
 };
 

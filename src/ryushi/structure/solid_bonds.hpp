@@ -1,7 +1,9 @@
 #pragma once
-// The bonds of the solids: pairs of solid particles of the same body closer than their pair
+// The bonds of the solids: pairs of solid particles of the same body (or of two bodies bonded by
+// the body key bonded_to) closer than their pair
 // radius in the reference configuration, re_ij = (re_i + re_j)/2 with re_i = (re/l0) spacing_i
 // (kernels/pair_radius.hpp; re = mps.re_laplacian l0). Fixed from then on (neighbors::BondList).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,10 +20,11 @@ template <int dim>
 std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vector<bool>& in_system, Real re,
                                  Real l0, const std::string& case_file);
 
-/// The bonds between the particles with in_system[i] of the same body, from ctx.neighbors
-/// (which must be current: built at the reference positions).
+/// The bonds between the particles with in_system[i] of the same body or of two bonded bodies
+/// (`bonded(a, b)` of their body ids), from ctx.neighbors (which must be current: built at the
+/// reference positions).
 template <int dim>
 neighbors::BondList<dim> solid_bonds(const scheme::Context<dim>& ctx, const std::vector<bool>& in_system,
-                                     std::span<const Real> radius);
+                                     std::span<const Real> radius, const std::function<bool(int, int)>& bonded);
 
 }  // namespace ryushi::structure

@@ -131,21 +131,45 @@ std::uint8_t component_mask(const io::BoundarySpec& b, int dim) {
   return m;
 }
 
-/// The outward normal of a traction boundary at x: the flat face's `normal`, or radial about
-/// `center` (about the line through `center` along `axis` if given).
 template <int dim>
-std::function<Vec<dim>(const Vec<dim>&)> face_normal(const io::BoundarySpec& b) {
-  const bool flat = b.values.count("normal") > 0;
-  const std::string from = option(b, "normal_from", "");
+struct FaceNormal {
+  std::function<Vec<dim>(const Vec<dim>&)> at;
+  bool flat = false;
+};
+
+/// The outward normal of a traction boundary at x: the flat face's `normal`, or radial about
+/// `center` (about the line through `center` along `axis` if given); neither given: that of the
+/// region's `edge` (a straight edge's normal, or radial about an arc's centre).
+template <int dim>
+FaceNormal<dim> face_normal(const io::BoundarySpec& b) {
+  bool flat = b.values.count("normal") > 0;
+  std::string from = option(b, "normal_from", "");
+  if (!flat && from.empty() && b.region.edge) {
+    const io::EdgeSpec& e = *b.region.edge;
+    if (!e.normal.empty()) {
+      Vec<dim> nn;
+      for (int a = 0; a < dim; ++a) nn[a] = e.normal[static_cast<std::size_t>(a)];
+      return {[nn](const Vec<dim>&) { return nn; }, true};
+    }
+    Vec<dim> center;
+    for (int a = 0; a < dim; ++a) center[a] = e.center[static_cast<std::size_t>(a)];
+    const Real sign = e.radial;
+    return {[=](const Vec<dim>& p) {
+              const Vec<dim> r = p - center;
+              return r.norm() > 0 ? Vec<dim>(sign * r.normalized()) : Vec<dim>(Vec<dim>::Zero());
+            },
+            false};
+  }
   if (flat == !from.empty())
     throw InputError(fmt::format("{}: give exactly one of 'normal' (a flat face) and 'normal_from' "
-                                 "(a curved one)", where(b, flat ? "normal_from" : "normal")));
+                                 "(a curved one), or a region `edge` whose normal it takes",
+                                 where(b, flat ? "normal_from" : "normal")));
   if (flat) {
     for (const char* k : {"center", "axis"})
       if (b.values.count(k)) throw InputError(fmt::format("{}: a key of 'normal_from'", where(b, k)));
     const Vec<dim> normal = vector<dim>(b, "normal");
     if (!(normal.norm() > 0)) throw InputError(fmt::format("{}: must not be zero", where(b, "normal")));
-    return [nn = Vec<dim>(normal.normalized())](const Vec<dim>&) { return nn; };
+    return {[nn = Vec<dim>(normal.normalized())](const Vec<dim>&) { return nn; }, true};
   }
   if (!b.values.count("center")) throw InputError(fmt::format("{}: missing (required by 'normal_from')", where(b, "center")));
   const Vec<dim> center = vector<dim>(b, "center");
@@ -153,12 +177,13 @@ std::function<Vec<dim>(const Vec<dim>&)> face_normal(const io::BoundarySpec& b) 
   if (b.values.count("axis") && !(axis.norm() > 0)) throw InputError(fmt::format("{}: must not be zero", where(b, "axis")));
   if (axis.norm() > 0) axis.normalize();
   const Real sign = from == "radial_outward" ? 1 : -1;
-  return [=](const Vec<dim>& p) {
-    Vec<dim> r = p - center;
-    r -= r.dot(axis) * axis;
-    const Real len = r.norm();
-    return len > 0 ? Vec<dim>(sign * r / len) : Vec<dim>(Vec<dim>::Zero());
-  };
+  return {[=](const Vec<dim>& p) {
+            Vec<dim> r = p - center;
+            r -= r.dot(axis) * axis;
+            const Real len = r.norm();
+            return len > 0 ? Vec<dim>(sign * r / len) : Vec<dim>(Vec<dim>::Zero());
+          },
+          false};
 }
 
 /// Traction boundary b on the solid particles `sel`: pointwise traction and normal, and the
@@ -167,7 +192,8 @@ std::function<Vec<dim>(const Vec<dim>&)> face_normal(const io::BoundarySpec& b) 
 template <int dim>
 void add_traction(const io::BoundarySpec& b, const std::vector<Index>& sel, std::span<const Vec<dim>> x,
                   const std::optional<ExactField>& exact, const Vec<dim>& gravity, Real l0, SolidLoads<dim>& loads) {
-  const auto normal_at = face_normal<dim>(b);
+  const FaceNormal<dim> face = face_normal<dim>(b);
+  const auto& normal_at = face.at;
   const Vec<dim> value = vector<dim>(b, "value");
   const Real pressure = b.values.count("pressure") ? b.values.at("pressure").at(0) : 0;
   TractionField<dim> t = [=](const Vec<dim>& p) { return Vec<dim>(value - pressure * normal_at(p)); };
@@ -194,7 +220,7 @@ void add_traction(const io::BoundarySpec& b, const std::vector<Index>& sel, std:
       };
   const Real volume = std::pow(l0, dim);
   std::vector<Vec<dim>> forces;
-  if (b.values.count("normal")) {
+  if (face.flat) {
     forces = traction_forces<dim>(x, sel, normal_at(x[static_cast<std::size_t>(sel.front())]), l0, t);
   } else {
     for (const Index i : sel) forces.push_back(t(x[static_cast<std::size_t>(i)]) * std::pow(l0, dim - 1));

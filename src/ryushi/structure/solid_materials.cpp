@@ -28,6 +28,27 @@ SolidMaterials solid_materials(const io::CaseSpec& spec, const std::string& solv
   if (!any)
     throw InputError(fmt::format("{}: key 'simulation.solver': '{}' needs at least one body of kind 'solid'", spec.file,
                                  solver));
+  m.group.resize(n);
+  for (std::size_t b = 0; b < n; ++b) m.group[b] = static_cast<int>(b);
+  const auto root = [&](int b) {
+    while (m.group[static_cast<std::size_t>(b)] != b) b = m.group[static_cast<std::size_t>(b)];
+    return b;
+  };
+  for (std::size_t b = 0; b < n; ++b)
+    for (const auto& name : spec.bodies[b].bonded_to) {
+      const int other = spec.body_id(name);
+      const auto me = static_cast<int>(b);
+      const auto& p = *spec.find_material(spec.bodies[b].material);
+      const auto& q = *spec.find_material(spec.bodies[static_cast<std::size_t>(other)].material);
+      if (dim == 2 && p.plane != q.plane)
+        throw InputError(fmt::format("{}: body '{}' (plane {}) and body '{}' (plane {}) cannot be bonded: one plane "
+                                     "assumption holds for a whole structure", spec.bodies[b].bonded_to_source.where(),
+                                     spec.bodies[b].name, p.plane, name, q.plane));
+      m.bonded_pairs.insert({std::min(me, other), std::max(me, other)});
+      const int ra = root(me), rb = root(other);
+      m.group[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+  for (std::size_t b = 0; b < n; ++b) m.group[b] = root(static_cast<int>(b));
   return m;
 }
 

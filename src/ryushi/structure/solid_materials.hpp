@@ -2,7 +2,9 @@
 // The materials of the solid bodies: one set of elastic constants and a density per body,
 // looked up through each particle's field::Body, so they follow the particles wherever the
 // store moves them (no array indexed by particle is kept).
+#include <algorithm>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "ryushi/core/particle_store.hpp"
@@ -15,6 +17,14 @@ struct SolidMaterials {
   std::vector<ElasticConstants> constants;  ///< per body (zero for bodies that are not solid)
   std::vector<Real> density;                ///< per body, kg/m^3
   std::vector<bool> solid;                  ///< per body: of kind solid
+  /// Pairs of bodies (a < b) bonded where they touch (body key bonded_to).
+  std::set<std::pair<int, int>> bonded_pairs;
+  /// Per body: the smallest body id of the bodies it is bonded to, directly or through others
+  /// (the bodies that move as one).
+  std::vector<int> group;
+
+  /// Whether particles of bodies a and b are bonded (the same body, or a bonded pair).
+  bool bonded(int a, int b) const { return a == b || bonded_pairs.count({std::min(a, b), std::max(a, b)}) > 0; }
 
   /// The constants of each local particle now (nullptr for particles that are not solid).
   template <int dim>
@@ -36,7 +46,8 @@ inline std::vector<bool> in_system(const std::vector<const ElasticConstants*>& m
 }
 
 /// The materials of the case's solid bodies. InputError naming the body when its material is
-/// not "elastic"; naming `solver` when the case has no solid body.
+/// not "elastic"; naming `solver` when the case has no solid body; naming `bonded_to` when
+/// two bonded bodies differ in their plane assumption (stress, strain).
 template <int dim>
 SolidMaterials solid_materials(const io::CaseSpec& spec, const std::string& solver);
 

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "ryushi/core/error.hpp"
+#include "ryushi/core/fields.hpp"
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/kernels/pair_radius.hpp"
 #include "ryushi/linsolve/row_assembly.hpp"
@@ -53,6 +54,10 @@ struct LocalRows {
   /// q and fit.
   std::vector<MirrorPartner<dim>> mirrors;
   bool degenerate = false;           ///< a needed fit is singular
+  bool uniform_moduli = true;        ///< every partner has the particle's mu and lambda
+  /// Gradient weights of a traction row at a bonded interface: from the partners of the
+  /// particle's own body only (empty: lr.fit.gradient).
+  std::vector<Vec<dim>> traction_q;
 };
 
 /// Outward normal estimate of a particle with a truncated neighbourhood: minus the sum of the
@@ -94,9 +99,12 @@ bool truncated_fit(const SolidSystemInput<dim>& in, Index i, const std::vector<V
   return operators::quadratic_fit_weights<dim>(dx, w, re_i, lr.fit);
 }
 
+/// `ws_own`: the weights of the partners of the particle's own body (others zero); empty when
+/// every partner is of its body. A traction row's gradient then comes from those partners only.
 template <int dim, class RadiusOf, class Usable>
 LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::vector<Vec<dim>>& dxs,
-                          const std::vector<Real>& ws, Real re_i, RadiusOf&& radius_of, Usable&& usable) {
+                          const std::vector<Real>& ws, const std::vector<Real>& ws_own, Real re_i,
+                          RadiusOf&& radius_of, Usable&& usable) {
   LocalRows<dim> lr;
   lr.re = re_i;
   for (const Real w : ws) lr.density += w;
@@ -105,16 +113,29 @@ LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::v
   const std::span<const Real> w(ws);
   const auto ii = static_cast<std::size_t>(i);
   if (in.surface == SurfaceTreatment::traction) {
+    namespace place = ryushi::field::boundary_place;
     const Vec<dim> m = operators::first_moment<dim>(dx, w);
     const bool on_traction = !in.traction_normal.empty() && in.traction_normal[ii].squaredNorm() > 0;
-    if (on_traction || m.norm() * re_i / lr.density > full_neighbourhood_tolerance) {
-      lr.normal = on_traction ? Vec<dim>(in.traction_normal[ii].normalized()) : surface_normal<dim>(dxs, ws, m);
-      bool outward_bond = false;
-      for (std::size_t k = 0; k < dxs.size() && !on_traction; ++k)
+    const std::uint8_t where = in.boundary_place.empty() ? place::unknown : in.boundary_place[ii];
+    const bool on_shape_edge = where == place::edge || where == place::corner;
+    if (on_traction || where != place::unknown || m.norm() * re_i / lr.density > full_neighbourhood_tolerance) {
+      if (on_traction)
+        lr.normal = in.traction_normal[ii].normalized();
+      else if (on_shape_edge)
+        lr.normal = in.boundary_normal[ii].normalized();
+      else if (where == place::unknown)
+        lr.normal = surface_normal<dim>(dxs, ws, m);
+      bool outward_bond = where == place::inside;
+      for (std::size_t k = 0; k < dxs.size() && !on_traction && where == place::unknown; ++k)
         outward_bond = outward_bond || (ws[k] > 0 && dxs[k].dot(lr.normal) > surface_cone_cosine * dxs[k].norm());
-      lr.row = on_traction || !outward_bond ? SolidRow::traction : SolidRow::fit;
+      lr.row = on_traction || on_shape_edge || !outward_bond ? SolidRow::traction : SolidRow::fit;
       lr.degenerate = !truncated_fit<dim>(in, i, dxs, ws, re_i, radius_of, usable, lr);
       lr.q = lr.fit.gradient;
+      operators::LocalFitWeights<dim> own;
+      if (!ws_own.empty() && lr.fit_partners.empty() &&
+          operators::quadratic_fit_weights<dim>(dx, std::span<const Real>(ws_own), re_i, own)) {
+        lr.traction_q = std::move(own.gradient);
+      }
       return lr;
     }
   }
@@ -144,6 +165,10 @@ LocalRows<dim> local_rows(const SolidSystemInput<dim>& in, Index i, const std::v
   }
   return lr;
 }
+
+/// The shear modulus of a bond between particles of moduli a and b: the harmonic mean, that of
+/// two half-springs in series (the bond's flux through an interface midway is then exact).
+Real bond_modulus(Real a, Real b) { return a == b ? a : 2 * a * b / (a + b); }
 
 /// (curl-type) cross product coefficients: (a x b)_c = a_p b_q - a_q b_p, p = c+1, q = c+2.
 constexpr int next(int c, int k) { return (c + k) % 3; }
@@ -179,9 +204,26 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
       dxs.push_back(m.dx);
       ws.push_back(m.w);
     }
+    // Partners of another body (a bonded interface): their weights left out of ws_own.
+    const auto ii = static_cast<std::size_t>(i);
+    std::vector<Real> ws_own;
+    bool uniform_moduli = true;
+    std::size_t entry = 0;
+    bonds.for_each_bond(i, [&](Index j, Index b) {
+      const auto jj = static_cast<std::size_t>(j), e = entry++;
+      if (!usable(j, b)) return;
+      if (in.mu[jj] != in.mu[ii] || in.lambda[jj] != in.lambda[ii]) uniform_moduli = false;
+      if (!in.body.empty() && in.body[jj] != in.body[ii]) {
+        if (ws_own.empty()) ws_own = ws;
+        ws_own[e] = 0;
+      }
+    });
+    for (std::size_t e = 0; e < mirrors.size() && !ws_own.empty(); ++e)
+      if (in.body[static_cast<std::size_t>(mirrors[e].source)] != in.body[ii]) ws_own[entry + e] = 0;
     auto& lr = local[static_cast<std::size_t>(k)];
-    lr = local_rows<dim>(in, i, dxs, ws, radius_of(i), radius_of, usable);
+    lr = local_rows<dim>(in, i, dxs, ws, ws_own, radius_of(i), radius_of, usable);
     lr.mirrors = std::move(mirrors);
+    lr.uniform_moduli = uniform_moduli;
   });
   for (Index k = 0; k < blocks; ++k) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
@@ -257,6 +299,9 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     // The terms of partner j (fit, bond or mirror entry e) at dx from i; w: the pair weight (for
     // row (11)); flips: the image's reflections (symmetry_planes.hpp), 0 for a real partner.
     auto partner_terms = [&](Index j, std::size_t e, const Vec<dim>& dx, Real w, std::uint8_t flips) {
+      // The moduli of j, and the bond's shear modulus (springs in series).
+      const Real mu_ij = bond_modulus(mu, in.mu[static_cast<std::size_t>(j)]);
+      const Real lambda_ij = bond_modulus(lambda, in.lambda[static_cast<std::size_t>(j)]);
       // Column `c` of partner j, with the image's sign.
       auto emit_j = [&](Eigen::Index row, int c, Real value) {
         const Real sign = c < dim ? displacement_sign(flips, c)
@@ -289,7 +334,7 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
 
       if (lr.row == SolidRow::traction) {
         // 2 mu sum_j (u_j - u_i)(g_j . n), component a.
-        const Real h = tscale * 2 * mu * lr.fit.gradient[e].dot(lr.normal);
+        const Real h = tscale * 2 * mu * (lr.traction_q.empty() ? lr.q[e] : lr.traction_q[e]).dot(lr.normal);
         for (int a = 0; a < dim; ++a) {
           if (!free(a)) continue;
           emit_j(row0 + B::u(a), B::u(a), h);
@@ -297,8 +342,36 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
         }
         return;
       }
+      if (lr.row == SolidRow::fit && !lr.uniform_moduli) {
+        // Moduli that differ across the neighbourhood: (11) with the bond's moduli, the fit's
+        // Laplacian weight l_e in place of 2d/n0 w / r^2 (exact for linear u as (11) is on the
+        // lattice, and for a uniform strain of layers of one nu side by side).
+        const Real le = scale * lr.fit.laplacian[e];
+        for (int a = 0; a < dim; ++a) {
+          if (!free(a)) continue;
+          const Eigen::Index ra = row0 + B::u(a);
+          emit_j(ra, B::u(a), le * 2 * mu_ij);
+          emit(ra, col(i, B::u(a)), -le * 2 * mu_ij);
+          emit_j(ra, B::divergence, le * lambda_ij * dx[a] / 2);
+          emit(ra, col(i, B::divergence), le * lambda_ij * dx[a] / 2);
+          if constexpr (dim == 2) {
+            const Real sr = a == 0 ? -dx.y() : dx.x();
+            emit_j(ra, B::rotation(0), -le * mu_ij * sr / 2);
+            emit(ra, col(i, B::rotation(0)), -le * mu_ij * sr / 2);
+          } else {
+            const int p = next(a, 1), qq = next(a, 2);
+            const Real hr = le * mu_ij / 2;
+            emit_j(ra, B::rotation(qq), hr * dx[p]);
+            emit(ra, col(i, B::rotation(qq)), hr * dx[p]);
+            emit_j(ra, B::rotation(p), -hr * dx[qq]);
+            emit(ra, col(i, B::rotation(p)), -hr * dx[qq]);
+          }
+        }
+        return;
+      }
       if (lr.row == SolidRow::fit) {
         // 2 mu lap u + mu curl R + lambda grad D, all from the quadratic fit.
+        // 2 mu lap u + mu curl R + lambda grad D, all from the quadratic fit (one material).
         const Real l = scale * 2 * mu * lr.fit.laplacian[e];
         const Vec<dim> g = scale * lr.fit.gradient[e];
         for (int a = 0; a < dim; ++a) {
@@ -327,23 +400,25 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
       // (11), component a.
       const Vec<dim> t = dx / r;
       const Real h = cm * w;
+      // (11) with the bond's moduli mu_ij, lambda_ij in every term (the seed's springs, each
+      // with its own constants; antisymmetric in i, j for any moduli).
       for (int a = 0; a < dim; ++a) {
         if (!free(a)) continue;
         const Eigen::Index ra = row0 + B::u(a);
-        emit_j(ra, B::u(a), h * 2 * mu / (r * r));
-        emit(ra, col(i, B::u(a)), -h * 2 * mu / (r * r));
-        const Real hd = h * lambda / (2 * r) * t[a];
+        emit_j(ra, B::u(a), h * 2 * mu_ij / (r * r));
+        emit(ra, col(i, B::u(a)), -h * 2 * mu_ij / (r * r));
+        const Real hd = h * lambda_ij / (2 * r) * t[a];
         emit_j(ra, B::divergence, hd);
         emit(ra, col(i, B::divergence), hd);
         if constexpr (dim == 2) {
           const Real s_a = a == 0 ? -t.y() : t.x();
-          const Real hr = -h * mu / (2 * r) * s_a;
+          const Real hr = -h * mu_ij / (2 * r) * s_a;
           emit_j(ra, B::rotation(0), hr);
           emit(ra, col(i, B::rotation(0)), hr);
         } else {
           // (t x R)_a = t_p R_q - t_q R_p.
           const int p = next(a, 1), qq = next(a, 2);
-          const Real hr = h * mu / (2 * r);
+          const Real hr = h * mu_ij / (2 * r);
           emit_j(ra, B::rotation(qq), hr * t[p]);
           emit(ra, col(i, B::rotation(qq)), hr * t[p]);
           emit_j(ra, B::rotation(p), -hr * t[qq]);

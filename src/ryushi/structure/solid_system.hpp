@@ -62,6 +62,21 @@
 // (re_i + re_j)/2 in w (symmetric pair weights); n0 is the same for every particle (w is
 // scale-free, so n0 depends only on re_i / l_i).
 //
+// Several materials (moduli that differ from particle to particle: bodies bonded across an
+// interface, later yielded particles): the seed's springs, each with its own constants. A bond's
+// moduli are the harmonic means mu_ij = 2 mu_i mu_j / (mu_i + mu_j) (lambda_ij alike), those of
+// two half-springs in series, and every term of (11) takes them (not mu_i): each bond term is
+// then w/r^2 sigma_ij dx for a uniform strain, so layers of one nu side by side under a uniform
+// strain are exact at every pair row, and the flux of a series bar through an interface midway
+// between particles is exact. A fit row whose partners differ in moduli takes the same bond
+// form with the fit's Laplacian weight l_e in place of 2d/n0 w/r^2 (exact for linear u); where
+// they agree it is the fit row above. A traction row keeps the particle's own moduli, and at a
+// bonded interface its gradient comes from its own body's partners (`body`). Rows whose fits
+// cross an interface near a free face keep an O(1) residual: first order there
+// (tests/unit/structure/two_materials_test.cpp). Why not the divergence of the particle
+// stresses: the strain of a particle is not an unknown (only R and D are), and the wider
+// two-step stencil has zero-energy modes the springs suppress.
+//
 // Prescribed displacement: the momentum row of each prescribed component a of u_i is replaced
 // by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by -re^2/(2 mu_i) (so that
 // every row has a positive diagonal, as algebraic multigrid wants) and traction
@@ -113,7 +128,7 @@ struct SolidSystemInput {
   std::span<const Vec<dim>> x;            ///< reference positions (indexed like the bond list)
   const neighbors::BondList<dim>* bonds = nullptr;  ///< bonds of the solid; broken ones skipped
   std::vector<Index> unknown;             ///< particle -> block number, -1 if not in the system
-  std::vector<Real> mu, lambda;           ///< per particle, Pa
+  std::vector<Real> mu, lambda;           ///< per particle, Pa (bonds: their harmonic means, above)
   std::vector<Vec<dim>> body_force;       ///< per particle, N/m^3 (empty: none)
   std::vector<std::uint8_t> fixed;        ///< per particle: bit a set = component a prescribed
   std::vector<Vec<dim>> fixed_value;      ///< per particle: the prescribed displacement, m
@@ -121,6 +136,18 @@ struct SolidSystemInput {
   /// on it (zero: none; the particle may still be a free surface) and the traction, Pa.
   /// surface = springs: unused (tractions come as body_force).
   std::vector<Vec<dim>> traction_normal, traction;
+  /// surface = traction: where each particle lies in its body's shape (field::BoundaryPlace;
+  /// empty: unknown for all) and the shape's outward normal there (field::BoundaryNormal). On an
+  /// edge or corner: the traction row with that normal (t = 0 unless a traction boundary acts);
+  /// inside: the fit row wherever its neighbourhood is truncated or off the lattice (a
+  /// conforming arrangement is not the lattice); unknown: detected from its bonds as above.
+  std::vector<std::uint8_t> boundary_place;
+  std::vector<Vec<dim>> boundary_normal;
+  /// Per particle: its body (empty: all one). Where a traction row's bonds reach another body
+  /// (two bodies bonded across their interface, meeting a surface), its gradient comes from the
+  /// partners of its own body only: one-sided, exact for a displacement kinked at the interface
+  /// (the R and D rows keep every partner: one-sided they made a layered plate 5x worse).
+  std::vector<std::int32_t> body;
   std::vector<Real> radius;               ///< per particle re_i, m (empty: re for all)
   Real re = 0;                            ///< m
   Real n0 = 0;                            ///< of the reference lattice at re

@@ -41,21 +41,49 @@ SolverError with_reasons(const SolverError& e, const StaticSolidSettings& settin
 /// symmetry planes leave free to move rigidly, and the free motions (rigid_modes.hpp).
 template <int dim>
 void require_held(const io::CaseSpec& spec, const ParticleStore<dim>& store, const SolidLoads<dim>& loads,
-                  const std::set<int>& bodies) {
+                  const std::set<int>& bodies, const std::vector<int>& group) {
   const auto& body = store.template get<ryushi::field::Body>();
   const auto x = store.template get<ryushi::field::Position>();
+  std::set<int> checked;  // bodies bonded together move as one: checked once, as a group
   for (const int b : bodies) {
+    const int g = group[static_cast<std::size_t>(b)];
+    if (!checked.insert(g).second) continue;
     std::vector<Index> particles;
     for (std::size_t i = 0; i < loads.fixed.size(); ++i)
-      if (body[i] == b) particles.push_back(static_cast<Index>(i));
+      if (group[static_cast<std::size_t>(body[i])] == g && bodies.count(body[i])) particles.push_back(static_cast<Index>(i));
     const auto free = free_rigid_motions<dim>(std::span<const Vec<dim>>(x.data(), x.size()), loads.fixed, particles);
     if (free.empty()) continue;
     throw InputError(fmt::format(
-        "{}: body '{}' is not held against rigid motion: its prescribed displacements{} leave it free to {}; "
+        "{}: body '{}'{} is not held against rigid motion: its prescribed displacements{} leave it free to {}; "
         "prescribe more displacement components ([boundary.NAME] type = \"displacement\")",
-        spec.file, spec.bodies[static_cast<std::size_t>(b)].name, loads.symmetry.empty() ? "" : " and symmetry planes",
+        spec.file, spec.bodies[static_cast<std::size_t>(b)].name,
+        std::count(group.begin(), group.end(), g) > 1 ? " (with the bodies bonded to it)" : "",
+        loads.symmetry.empty() ? "" : " and symmetry planes",
         fmt::join(free, ", ")));
   }
+}
+
+/// The shape's boundary at each particle (field::BoundaryPlace, BoundaryNormal), as the
+/// mirrored body sees it: a particle on a symmetry plane is not on that edge (the plane's
+/// outward normal is taken off its normal), so an edge particle there is inside and a corner
+/// one on its other edge.
+template <int dim>
+void shape_boundary(const ParticleStore<dim>& particles, const std::vector<SymmetryPlane>& planes, Real l0,
+                    std::vector<std::uint8_t>& place, std::vector<Vec<dim>>& normal) {
+  namespace bp = ryushi::field::boundary_place;
+  place = particles.template get<ryushi::field::BoundaryPlace>();
+  normal = particles.template get<ryushi::field::BoundaryNormal>();
+  const auto& x = particles.template get<ryushi::field::Position>();
+  for (std::size_t i = 0; i < place.size(); ++i)
+    for (const SymmetryPlane& plane : planes) {
+      const auto a = static_cast<Eigen::Index>(plane.axis);
+      if ((place[i] != bp::edge && place[i] != bp::corner) || std::abs(x[i][a] - plane.position) > 1e-6 * l0 ||
+          std::abs(normal[i][a]) < 0.5)
+        continue;
+      normal[i][a] -= normal[i][a] > 0 ? 1 : -1;
+      place[i] = place[i] == bp::corner ? bp::edge : bp::inside;
+      if (place[i] == bp::inside) normal[i].setZero();
+    }
 }
 
 /// The input of the assembly: the particles' moduli, the loads, the rows chosen by the settings.
@@ -92,6 +120,10 @@ SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighb
   in.form = settings.gradient;
   in.surface_fit_order = settings.surface_fit_order;
   in.symmetry = loads.symmetry;
+  const auto& body = ctx.particles.template get<ryushi::field::Body>();
+  in.body.assign(body.begin(), body.end());
+  if (in.surface == SurfaceTreatment::traction && ctx.particles.template has<ryushi::field::BoundaryPlace>())
+    shape_boundary<dim>(ctx.particles, loads.symmetry, ctx.l0, in.boundary_place, in.boundary_normal);
   return in;
 }
 
@@ -193,7 +225,7 @@ void StaticSolidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
   const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
   const std::set<int> bodies = solid_bodies(ctx);
   const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
-  require_held<dim>(spec_, store, loads, bodies);
+  require_held<dim>(spec_, store, loads, bodies, materials_.group);
   const linsolve::SolverParams params = solver_params<dim>(spec_, settings_, bodies);
   if (linsolve::needs_symmetric_matrix(params.type))
     throw InputError(fmt::format(
@@ -265,7 +297,7 @@ void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   ctx.update_neighbors();
   re_ = ctx.laplacian.re;
   const std::vector<Real> radius = particle_radii<dim>(store, solid, re_, ctx.l0, spec_.file);
-  bonds_ = solid_bonds<dim>(ctx, solid, radius);
+  bonds_ = solid_bonds<dim>(ctx, solid, radius, [this](int a, int b) { return materials_.bonded(a, b); });
 
   // 2. Loads and constraints (solid_boundary.hpp; prepare() found every body held).
   const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
