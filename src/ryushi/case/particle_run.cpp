@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <optional>
 #include <iostream>
 #include <cmath>
 #include <limits>
@@ -273,6 +274,7 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     write_checkpoint(out / checkpoint_file_name, checkpoint_of(loop, snapshot, pvd, probe_files));
     ++result.checkpoints;
   };
+  std::optional<scheme::RunEvent> loop_event;
   if (transient_) {
     const Real eps = 1e-12 * std::max<Real>(1, sim.end_time);
     while (ctx_.time < sim.end_time - eps) {
@@ -281,6 +283,14 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
       for (auto& sc : schemes_.schemes) sc->step(ctx_, dt, exchange);
       ctx_.time += dt;
       ++ctx_.step;
+      for (auto& sc : schemes_.schemes)
+        if (!loop_event) loop_event = sc->event();
+      if (loop_event) {
+        ctx_.time = std::min(ctx_.time, loop_event->time);
+        write_output();
+        loop.written = true;
+        break;
+      }
       if (ctx_.step == 1) loop.first_limit = limit;
       check_blow_up(loop.speed_limit, limit, loop.first_limit);
       loop.written = false;
@@ -295,7 +305,12 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
         loop.probed = true;
         while (probe_interval > 0 && loop.next_probe <= ctx_.time + eps) loop.next_probe += probe_interval;
       }
-      progress.update(ctx_.step, ctx_.time);
+      std::string note;
+      for (auto& sc : schemes_.schemes) {
+        const std::string n = sc->progress_note();
+        if (!n.empty()) note += (note.empty() ? "" : ", ") + n;
+      }
+      progress.update(ctx_.step, ctx_.time, note);
       if (interrupt_signal() != 0) {
         checkpoint();  // what the run needs to go on later (--restart)
         break;
@@ -319,6 +334,12 @@ RunResult ParticleRun<dim>::run(const RunOptions& options) {
     log << fmt::format("ryushi: interrupted (signal {}) at step {}, t = {:.6g} s of {:.6g} s; the output so far is "
                        "complete{}\n", result.signal, ctx_.step, ctx_.time, sim.end_time,
                        transient_ ? "; go on with: ryushi run CASE --restart " + out.string() : "");
+  }
+  if (loop_event) {
+    s.status = loop_event->name;
+    s.info["event"] = loop_event->message;
+    log << fmt::format("ryushi: {} at step {}, t = {:.6g} s of {:.6g} s: {}; the output up to it is complete\n",
+                       loop_event->name, ctx_.step, ctx_.time, sim.end_time, loop_event->message);
   }
   s.case_file = spec_.file;
   s.case_name = name;

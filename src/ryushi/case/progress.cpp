@@ -20,13 +20,13 @@ std::string ProgressLine::format_duration(double s) {
   return fmt::format("{} h {:02d} min", t / 3600, static_cast<int>((t % 3600) / 60));
 }
 
-void ProgressLine::update(long step, Real time) {
+void ProgressLine::update(long step, Real time, const std::string& note) {
   if (!enabled_) return;
   const double now = elapsed();
   const double every = terminal_ ? 0.2 : 5.0;
   if (now - last_print_ < every) return;
   last_print_ = now;
-  print(step, time, false);
+  print(step, time, false, note);
 }
 
 void ProgressLine::finish(long step, Real time) {
@@ -34,7 +34,7 @@ void ProgressLine::finish(long step, Real time) {
   print(step, time, true);
 }
 
-void ProgressLine::print(long step, Real time, bool final) {
+void ProgressLine::print(long step, Real time, bool final, const std::string& note) {
   const double wall = elapsed();
   std::string eta = "?";
   if (final) {
@@ -45,6 +45,7 @@ void ProgressLine::print(long step, Real time, bool final) {
   const double percent = end_time_ > 0 ? 100.0 * time / end_time_ : 100.0;
   std::string line = fmt::format("step {:>7}  t = {:.4g} s / {:.4g} s ({:5.1f} %)  wall {}  ETA {}",
                                  step, time, end_time_, percent, format_duration(wall), eta);
+  if (!note.empty()) line += "  " + note;
   if (terminal_) {
     out_ << '\r' << line << "\x1b[K";
     if (final) out_ << '\n';

@@ -2,6 +2,7 @@
 // A progress line for long runs: step, simulated time, wall time and estimated time left.
 // On a terminal the line is redrawn in place; otherwise one line is printed every few seconds.
 #include <iosfwd>
+#include <string>
 
 #include "ryushi/core/timer.hpp"
 #include "ryushi/core/types.hpp"
@@ -13,7 +14,7 @@ class ProgressLine {
   /// `end_time` is the simulated time at which the run ends; `enabled = false` prints nothing.
   ProgressLine(std::ostream& out, Real end_time, bool enabled, bool terminal);
   /// Report that `step` has finished at simulated time `time`; prints when due.
-  void update(long step, Real time);
+  void update(long step, Real time, const std::string& note = "");
   /// The final line (always printed when enabled).
   void finish(long step, Real time);
 
@@ -23,7 +24,7 @@ class ProgressLine {
   static std::string format_duration(double seconds);
 
  private:
-  void print(long step, Real time, bool final);
+  void print(long step, Real time, bool final, const std::string& note = "");
 
   std::ostream& out_;
   Real end_time_;

@@ -6,16 +6,17 @@
 //   "wave_maker"  d(t) = A {1 + sin(2 pi t/T - pi/2)}       (21) of the seed (method.md 6.3),
 //                 d'(t) = A (2 pi/T) cos(2 pi t/T - pi/2)   (starts at rest at d = 0, swings 0..2A;
 //                 evaluated as A (1 - cos(omega t)) and A omega sin(omega t), exact at t = 0)
-//   "table"       d(t) piecewise linear through (t_k, d_k), t_0 < t_1 < ... strictly;
-//                 d'(t) = (d_{k+1} - d_k)/(t_{k+1} - t_k) on [t_k, t_{k+1}) (the last point takes
-//                 the last segment's slope). Outside [t_0, t_last] it is an error (DomainError):
-//                 the case reader checks that the table covers [0, simulation.end_time].
+//   "table"       d(t) piecewise linear through (t_k, d_k) (io/time_table.hpp), d'(t) its slope;
+//                 outside the table it is an error (DomainError): the case reader checks that
+//                 the table covers [0, simulation.end_time].
 //
 // omega = 2 pi / T = 2 pi f for both periodic laws.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ryushi/core/types.hpp"
+#include "ryushi/io/time_table.hpp"
 
 namespace ryushi::fluid {
 
@@ -42,18 +43,13 @@ class MotionLaw {
   Real last_time() const;
 
  private:
+  friend MotionLaw read_motion_table(const std::string& path);
   Type type_ = Type::harmonic;
   Real amplitude_ = 0, omega_ = 0;
-  std::vector<Real> times_, values_;
-  std::string source_;  ///< the table's file, for errors
-  /// Index k of the segment [t_k, t_{k+1}] used at t; DomainError outside the table.
-  std::size_t segment(Real t) const;
+  std::optional<io::TimeTable> table_;
 };
 
-/// Reads a two-column CSV table `time, displacement` (SI: s, m): commas or blanks between the
-/// columns, '#' starts a comment, one optional header line (a first row that is not numeric).
-/// InputError "FILE:LINE: ..." for an unreadable file, a malformed row, fewer than two rows or
-/// times that do not strictly increase.
+/// Reads a two-column CSV table `time, displacement` (SI: s, m; io::read_time_table).
 MotionLaw read_motion_table(const std::string& path);
 
 }  // namespace ryushi::fluid

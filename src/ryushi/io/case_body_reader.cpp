@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <filesystem>
 
@@ -41,12 +42,12 @@ MaterialSpec read_material(const std::string& name, TableReader& t, int dimensio
   MaterialSpec m;
   m.name = name;
   m.source = t.ref();
-  m.model = t.required_choice("model", {"fluid", "elastic"});
+  m.model = t.required_choice("model", {"fluid", "elastic", "elastic_plastic"});
   m.density = t.required_quantity("density", dims::density);
   t.check(m.density > 0, "density", fmt::format("must be > 0 (got {})", m.density));
   if (m.model == "fluid") {
-    for (const char* k : {"young", "poisson", "plane"})
-      reject(t, k, "a key of model 'elastic', not of model 'fluid'");
+    for (const char* k : {"young", "poisson", "plane", "yield_stress", "hardening"})
+      reject(t, k, "a key of the solid models, not of model 'fluid'");
     m.kinematic_viscosity = t.optional_quantity("kinematic_viscosity", dims::kinematic_viscosity, 0);
     t.check(m.kinematic_viscosity >= 0, "kinematic_viscosity",
             fmt::format("must be >= 0 (got {})", m.kinematic_viscosity));
@@ -59,6 +60,16 @@ MaterialSpec read_material(const std::string& name, TableReader& t, int dimensio
             fmt::format("must be in [0, 0.5) (got {})", m.poisson));
     if (dimension == 3) reject(t, "plane", "only for 2D cases (plane stress or plane strain)");
     m.plane = t.optional_choice("plane", {"stress", "strain"}, "stress");
+    if (m.model == "elastic_plastic") {
+      m.yield_stress = t.required_quantity("yield_stress", dims::pressure);
+      t.check(m.yield_stress > 0 && std::isfinite(m.yield_stress), "yield_stress",
+              fmt::format("must be > 0 (got {}): the von Mises stress at which the material yields", m.yield_stress));
+      m.hardening = t.optional_quantity("hardening", dims::pressure, 0.0);
+      t.check(m.hardening >= 0 && std::isfinite(m.hardening), "hardening",
+              fmt::format("must be >= 0 (got {}): 0 is perfect plasticity", m.hardening));
+    } else {
+      for (const char* k : {"yield_stress", "hardening"}) reject(t, k, "a key of model 'elastic_plastic'");
+    }
   }
   t.finish();
   return m;
@@ -91,9 +102,10 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
                                      near.empty() ? "" : fmt::format("; did you mean '{}'?", near)));
     }
     const std::string wanted = b.kind == Kind::fluid ? "fluid" : "elastic";
-    t.check(m->model == wanted, "material",
-            fmt::format("material '{}' has model '{}', but a {} body needs model '{}'", m->name,
-                        m->model, to_string(b.kind), wanted));
+    const bool fits = m->model == wanted || (b.kind == Kind::solid && m->inelastic());
+    t.check(fits, "material",
+            fmt::format("material '{}' has model '{}', but a {} body needs model '{}'{}", m->name, m->model,
+                        to_string(b.kind), wanted, b.kind == Kind::solid ? " or 'elastic_plastic'" : ""));
   }
 
   // Geometry: exactly one of shape and csv_file.

@@ -75,12 +75,15 @@ struct RegionSpec {
 // --- materials ---------------------------------------------------------------------------------
 struct MaterialSpec {
   std::string name;
-  std::string model;            ///< "fluid" or "elastic" (later issues add plastic models)
+  std::string model;            ///< "fluid", "elastic" or "elastic_plastic" (von Mises)
   Real density = 1000.0;        ///< kg/m^3
   Real kinematic_viscosity = 0; ///< m^2/s (fluid)
   Real young = 0;               ///< Pa (elastic)
   Real poisson = 0;             ///< - (elastic), in [0, 0.5)
   std::string plane = "stress"; ///< 2D elastic: "stress" or "strain"
+  Real yield_stress = 0;        ///< Pa (elastic_plastic): the von Mises yield stress, > 0
+  Real hardening = 0;           ///< Pa (elastic_plastic): linear isotropic hardening modulus H, >= 0
+  bool inelastic() const { return model == "elastic_plastic"; }
   SourceRef source;
 };
 

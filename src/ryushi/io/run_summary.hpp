@@ -17,7 +17,9 @@
 namespace ryushi::io {
 
 struct RunSummary {
-  /// "done": the run reached its end; "interrupted": stopped by SIGINT/SIGTERM at simulated_time.
+  /// "done": the run reached its end; "interrupted": stopped by SIGINT/SIGTERM at simulated_time;
+  /// the name of an event that ended it early (scheme::RunEvent: "no_equilibrium", ...), with
+  /// info["event"] saying why.
   std::string status = "done";
   std::string case_file;
   std::string case_name;

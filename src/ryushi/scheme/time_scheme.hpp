@@ -10,6 +10,7 @@
 // no steps: they solve in initialize().
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -19,6 +20,15 @@
 #include "ryushi/scheme/time_step.hpp"
 
 namespace ryushi::scheme {
+
+/// What ends a run before end_time without an error: `name` becomes the summary's status
+/// ("no_equilibrium", "rupture"), `message` is printed, `time` is the simulated time the state
+/// of the particles belongs to (<= the step's end).
+struct RunEvent {
+  std::string name;
+  std::string message;
+  Real time = 0;
+};
 
 template <int dim>
 class TimeScheme {
@@ -60,6 +70,11 @@ class TimeScheme {
   virtual void resume(Context<dim>& ctx, const SchemeState& state) = 0;
   /// Solver statistics for the run summary (iterations, residuals, ...).
   virtual std::map<std::string, double> statistics() const { return {}; }
+  /// A few words on the last step for the progress line ("12 plastic iterations"); "" for none.
+  virtual std::string progress_note() const { return ""; }
+  /// An event that ends the run cleanly after this step (a collapse, a rupture), or none. The
+  /// run writes its output at event->time and the summary's status is event->name.
+  virtual std::optional<RunEvent> event() const { return std::nullopt; }
 };
 
 /// prepare() and initialize(), as a run does them: for tests and benchmarks that drive one scheme.

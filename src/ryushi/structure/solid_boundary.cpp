@@ -29,7 +29,11 @@ std::vector<io::TypeSchema> solid_boundary_schemas() {
         {"stress", V::number, dims::pressure, false, {}, ""},
         {"radius", V::number, dims::length, false, {}, ""},
         {"density", V::number, dims::density, false, {}, ""},
-        {"level", V::number, dims::length, false, {}, ""}};
+        {"level", V::number, dims::length, false, {}, ""},
+        // The load history (load_history.hpp): the values above times f(t).
+        {"history", V::string, dims::none, false, {"constant", "ramp", "table"}, "constant"},
+        {"ramp_time", V::number, dims::time, false, {}, ""},
+        {"file", V::string, dims::none, false, {}, ""}};
     keys.insert(keys.end(), function_keys.begin(), function_keys.end());
     return keys;
   };

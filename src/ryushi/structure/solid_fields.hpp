@@ -25,6 +25,20 @@ struct StressYZ : ScalarField<Real> { static constexpr std::string_view label = 
 struct StressXZ : ScalarField<Real> { static constexpr std::string_view label = "stress_xz"; };
 /// sqrt(((s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2)/2), Pa.
 struct VonMises : ScalarField<Real> { static constexpr std::string_view label = "von_mises"; };
+// The state of an elastic-plastic particle (inelastic_solid.hpp), kept between load steps.
+struct PlasticStrainXX : ScalarField<Real> { static constexpr std::string_view label = "plastic_strain_xx"; };
+struct PlasticStrainYY : ScalarField<Real> { static constexpr std::string_view label = "plastic_strain_yy"; };
+struct PlasticStrainZZ : ScalarField<Real> { static constexpr std::string_view label = "plastic_strain_zz"; };
+struct PlasticStrainXY : ScalarField<Real> { static constexpr std::string_view label = "plastic_strain_xy"; };
+struct PlasticStrainYZ : ScalarField<Real> { static constexpr std::string_view label = "plastic_strain_yz"; };
+struct PlasticStrainXZ : ScalarField<Real> { static constexpr std::string_view label = "plastic_strain_xz"; };
+/// alpha = the integral of sqrt(2/3 d eps_p : d eps_p), -.
+struct EquivalentPlasticStrain : ScalarField<Real> {
+  static constexpr std::string_view label = "equivalent_plastic_strain";
+};
+/// 1 where the particle yielded in the last load step (its stress on the yield surface).
+struct Yielded : ScalarField<std::uint8_t> { static constexpr std::string_view label = "yielded"; };
+
 /// The position the solid's bonds and system were built at (its reference configuration), m.
 struct ReferencePosition : VectorField { static constexpr std::string_view label = "reference_position"; };
 /// x + u, m.

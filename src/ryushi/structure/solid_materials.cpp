@@ -17,8 +17,8 @@ SolidMaterials solid_materials(const io::CaseSpec& spec, const std::string& solv
   for (std::size_t b = 0; b < n; ++b) {
     if (spec.bodies[b].kind != Kind::solid) continue;
     const io::MaterialSpec* mat = spec.find_material(spec.bodies[b].material);
-    if (!mat || mat->model != "elastic")
-      throw InputError(fmt::format("{}: body '{}': solver '{}' needs an elastic material", spec.file,
+    if (!mat || (mat->model != "elastic" && !mat->inelastic()))
+      throw InputError(fmt::format("{}: body '{}': solver '{}' needs an elastic or elastic_plastic material", spec.file,
                                    spec.bodies[b].name, solver));
     m.constants[b] = elastic_constants<dim>(*mat);
     m.density[b] = mat->density;

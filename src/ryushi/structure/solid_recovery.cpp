@@ -58,6 +58,44 @@ Real von_mises(const Tensor<3>& s) {
 }
 
 template <int dim>
+void write_stress_fields(ParticleStore<dim>& store, const std::vector<Tensor<3>>& stress,
+                         const std::vector<bool>& in_system) {
+  using namespace structure::field;
+  for (std::size_t i = 0; i < in_system.size(); ++i) {
+    if (!in_system[i]) continue;
+    const Tensor<3>& t = stress[i];
+    store.template get<StressXX>()[i] = t(0, 0);
+    store.template get<StressYY>()[i] = t(1, 1);
+    store.template get<StressZZ>()[i] = t(2, 2);
+    store.template get<StressXY>()[i] = t(0, 1);
+    if constexpr (dim == 3) {
+      store.template get<StressYZ>()[i] = t(1, 2);
+      store.template get<StressXZ>()[i] = t(0, 2);
+    }
+    store.template get<VonMises>()[i] = von_mises(t);
+  }
+}
+
+template <int dim>
+std::vector<Tensor<3>> read_stress_fields(const ParticleStore<dim>& store) {
+  using namespace structure::field;
+  std::vector<Tensor<3>> out(static_cast<std::size_t>(store.local_count()), Tensor<3>::Zero());
+  if (!store.template has<StressXX>()) return out;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    Tensor<3>& t = out[i];
+    t(0, 0) = store.template get<StressXX>()[i];
+    t(1, 1) = store.template get<StressYY>()[i];
+    t(2, 2) = store.template get<StressZZ>()[i];
+    t(0, 1) = t(1, 0) = store.template get<StressXY>()[i];
+    if constexpr (dim == 3) {
+      t(1, 2) = t(2, 1) = store.template get<StressYZ>()[i];
+      t(0, 2) = t(2, 0) = store.template get<StressXZ>()[i];
+    }
+  }
+  return out;
+}
+
+template <int dim>
 void add_recovered_fields(ParticleStore<dim>& store) {
   using namespace structure::field;
   store.template add<StrainXX>();
@@ -139,5 +177,10 @@ template void recover_stress<2>(ParticleStore<2>&, std::span<const Vec<2>>, cons
 template void recover_stress<3>(ParticleStore<3>&, std::span<const Vec<3>>, const neighbors::BondList<3>&,
                                 const std::vector<const ElasticConstants*>&, Real, std::span<const Real>,
                                 std::span<const SymmetryPlane>);
+
+template std::vector<Tensor<3>> read_stress_fields<2>(const ParticleStore<2>&);
+template std::vector<Tensor<3>> read_stress_fields<3>(const ParticleStore<3>&);
+template void write_stress_fields<2>(ParticleStore<2>&, const std::vector<Tensor<3>>&, const std::vector<bool>&);
+template void write_stress_fields<3>(ParticleStore<3>&, const std::vector<Tensor<3>>&, const std::vector<bool>&);
 
 }  // namespace ryushi::structure

@@ -46,6 +46,16 @@ Real von_mises(const Tensor<3>& stress);
 template <int dim>
 void add_recovered_fields(ParticleStore<dim>& store);
 
+/// Overwrites the Stress* and VonMises fields of the particles with in_system[i] by `stress`
+/// (3 x 3 each): a stress that is not Hooke's law of the strain (an elastic-plastic return).
+template <int dim>
+void write_stress_fields(ParticleStore<dim>& store, const std::vector<Tensor<3>>& stress,
+                         const std::vector<bool>& in_system);
+
+/// The 3 x 3 stress of every particle from the Stress* fields (zero where absent).
+template <int dim>
+std::vector<Tensor<3>> read_stress_fields(const ParticleStore<dim>& store);
+
 template <int dim>
 void recover_stress(ParticleStore<dim>& store, std::span<const Vec<dim>> x, const neighbors::BondList<dim>& bonds,
                     const std::vector<const ElasticConstants*>& material, Real re,

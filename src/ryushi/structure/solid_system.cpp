@@ -238,6 +238,12 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
                                     "the quadratic basis), so the gradient of (10) is undefined there",
                                     i, at, dim));
   }
+  sys.normal.assign(static_cast<std::size_t>(blocks), {0, 0, 0});
+  for (Index k = 0; k < blocks; ++k) {
+    const auto& lr = local[static_cast<std::size_t>(k)];
+    if (lr.row == SolidRow::traction)
+      for (int a = 0; a < dim; ++a) sys.normal[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)] = lr.normal[a];
+  }
   sys.row_kind.resize(static_cast<std::size_t>(blocks));
   sys.load_scale.resize(static_cast<std::size_t>(blocks));
   sys.prescribed.resize(static_cast<std::size_t>(blocks));
@@ -451,6 +457,26 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
 }
 
 template <int dim>
+DenseVector load_rhs(const SolidSystem& sys, std::span<const Vec<dim>> fixed_value, std::span<const Vec<dim>> traction,
+                     std::span<const Vec<dim>> body_force) {
+  using B = SolidBlock<dim>;
+  DenseVector rhs = DenseVector::Zero(static_cast<Eigen::Index>(sys.particle_of.size()) * B::size);
+  for (std::size_t k = 0; k < sys.particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(sys.particle_of[k]);
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) {
+      if (sys.prescribed[k] & (1u << a))
+        rhs[o + B::u(a)] = fixed_value.empty() ? 0 : fixed_value[i][a];
+      else if (sys.row_kind[k] == SolidRow::traction)
+        rhs[o + B::u(a)] = traction.empty() ? 0 : sys.load_scale[k] * traction[i][a];
+      else
+        rhs[o + B::u(a)] = body_force.empty() ? 0 : sys.load_scale[k] * body_force[i][a];
+    }
+  }
+  return rhs;
+}
+
+template <int dim>
 DenseVector external_load_rhs(const SolidSystem& sys, std::span<const Vec<dim>> force, std::span<const Real> spacing,
                               Real l0, Vec<dim>* applied, Vec<dim>* on_supports) {
   using B = SolidBlock<dim>;
@@ -501,6 +527,10 @@ template SolidSystemInput<2> homogeneous_solid_input<2>(std::span<const Vec<2>>,
 template SolidSystemInput<3> homogeneous_solid_input<3>(std::span<const Vec<3>>, const neighbors::BondList<3>&, Real,
                                                         Real, Real, Real);
 template SolidSystem assemble_solid_system<2>(const SolidSystemInput<2>&);
+template DenseVector load_rhs<2>(const SolidSystem&, std::span<const Vec<2>>, std::span<const Vec<2>>,
+                                 std::span<const Vec<2>>);
+template DenseVector load_rhs<3>(const SolidSystem&, std::span<const Vec<3>>, std::span<const Vec<3>>,
+                                 std::span<const Vec<3>>);
 template DenseVector external_load_rhs<2>(const SolidSystem&, std::span<const Vec<2>>, std::span<const Real>, Real,
                                           Vec<2>*, Vec<2>*);
 template DenseVector external_load_rhs<3>(const SolidSystem&, std::span<const Vec<3>>, std::span<const Real>, Real,

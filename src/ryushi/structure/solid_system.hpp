@@ -81,6 +81,7 @@
 // by u_i,a = g_a (the R and D rows stay). Momentum rows are scaled by -re^2/(2 mu_i) (so that
 // every row has a positive diagonal, as algebraic multigrid wants) and traction
 // rows by re/(2 mu_i), so every row of the system is of order one.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -171,6 +172,8 @@ struct SolidSystem {
   /// a traction by (external_load_rhs), and its prescribed components (bit a).
   std::vector<Real> load_scale;
   std::vector<std::uint8_t> prescribed;
+  /// Per block: the outward unit normal of its traction row (zero for the other rows; 2D: z = 0).
+  std::vector<std::array<Real, 3>> normal;
 };
 
 /// Block numbers for the particles with in_system[i] true, in index order (-1 for the others).
@@ -198,6 +201,15 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in);
 template <int dim>
 DenseVector external_load_rhs(const SolidSystem& sys, std::span<const Vec<dim>> force, std::span<const Real> spacing,
                               Real l0, Vec<dim>* applied = nullptr, Vec<dim>* on_supports = nullptr);
+
+/// The right-hand side, in the layout of sys.rhs, that the loads give as the assembly does: a
+/// prescribed component its value, a traction row its traction (surface = traction), a momentum
+/// row its force per volume (N/m^3; surface = springs: with the tractions' forces in it). Spans
+/// indexed by particle; an empty one is zero. Linear in the loads: the static solid scales each
+/// boundary's part by its load history.
+template <int dim>
+DenseVector load_rhs(const SolidSystem& sys, std::span<const Vec<dim>> fixed_value, std::span<const Vec<dim>> traction,
+                     std::span<const Vec<dim>> body_force);
 
 /// The system vector of the fields u, R, D of the particles (R: Real in 2D, Vec<3> in 3D).
 template <int dim, class RotationT>

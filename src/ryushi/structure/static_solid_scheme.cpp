@@ -1,9 +1,12 @@
 #include "ryushi/structure/static_solid_scheme.hpp"
+#include "ryushi/structure/static_solid_parts.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "ryushi/core/error.hpp"
@@ -22,8 +25,7 @@
 
 namespace ryushi::structure {
 
-namespace {
-/// The likely reasons of a failed solid solve, in the solid's terms, by the error's cause.
+namespace detail {
 SolverError with_reasons(const SolverError& e, const StaticSolidSettings& settings) {
   using Cause = SolverError::Cause;
   std::string reasons;
@@ -86,7 +88,6 @@ void shape_boundary(const ParticleStore<dim>& particles, const std::vector<Symme
     }
 }
 
-/// The input of the assembly: the particles' moduli, the loads, the rows chosen by the settings.
 template <int dim>
 SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighbors::BondList<dim>& bonds,
                                    const std::vector<bool>& in_system,
@@ -127,7 +128,6 @@ SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighb
   return in;
 }
 
-/// The linear solver's settings for the system of `bodies` (named in its messages).
 template <int dim>
 linsolve::SolverParams solver_params(const io::CaseSpec& spec, const StaticSolidSettings& settings,
                                      const std::set<int>& bodies) {
@@ -149,7 +149,18 @@ linsolve::SolverParams solver_params(const io::CaseSpec& spec, const StaticSolid
   return params;
 }
 
-}  // namespace
+template SolidSystemInput<2> system_input<2>(const scheme::Context<2>&, const neighbors::BondList<2>&,
+                                             const std::vector<bool>&, const std::vector<const ElasticConstants*>&,
+                                             const SolidLoads<2>&, std::vector<Real>, const StaticSolidSettings&);
+template SolidSystemInput<3> system_input<3>(const scheme::Context<3>&, const neighbors::BondList<3>&,
+                                             const std::vector<bool>&, const std::vector<const ElasticConstants*>&,
+                                             const SolidLoads<3>&, std::vector<Real>, const StaticSolidSettings&);
+template linsolve::SolverParams solver_params<2>(const io::CaseSpec&, const StaticSolidSettings&, const std::set<int>&);
+template linsolve::SolverParams solver_params<3>(const io::CaseSpec&, const StaticSolidSettings&, const std::set<int>&);
+
+}  // namespace detail
+
+using namespace detail;
 
 const io::EnumNames<RotationDivergenceForm>& gradient_form_names() {
   static const io::EnumNames<RotationDivergenceForm> names = {{"mps", RotationDivergenceForm::mps},
@@ -187,6 +198,28 @@ StaticSolidSettings read_static_solid_settings(io::TableReader& t) {
   s.surface_fit_order = t.optional_enum("surface_fit", fits, s.surface_fit_order);
   s.eliminate = t.optional<bool>("eliminate", s.eliminate);
   s.amg_preconditioner = t.optional_enum("amg_preconditioner", amg_preconditioner_names(), s.amg_preconditioner);
+  PlasticitySettings& p = s.plasticity;
+  p.method = t.optional_enum("plasticity", plasticity_method_names(), p.method);
+  p.tolerance = t.optional_quantity("plastic_tolerance", io::dims::none, p.tolerance);
+  t.check(p.tolerance > 0 && p.tolerance < 1, "plastic_tolerance", fmt::format("must be in (0, 1) (got {})", p.tolerance));
+  p.max_iterations = t.optional<int>("plastic_max_iterations", p.max_iterations);
+  t.check(p.max_iterations >= 1 && p.max_iterations <= 100000, "plastic_max_iterations",
+          fmt::format("must be in [1, 100000] (got {})", p.max_iterations));
+  p.step_halvings = t.optional<int>("step_halvings", p.step_halvings);
+  t.check(p.step_halvings >= 0 && p.step_halvings <= 30, "step_halvings",
+          fmt::format("must be in [0, 30] (got {})", p.step_halvings));
+  p.yielded_stiffness = t.optional_quantity("yielded_stiffness", io::dims::none, p.yielded_stiffness);
+  t.check(p.yielded_stiffness > 0 && p.yielded_stiffness < 1, "yielded_stiffness",
+          fmt::format("must be in (0, 1) (got {})", p.yielded_stiffness));
+  p.yielded_poisson = t.optional_quantity("yielded_poisson", io::dims::none, p.yielded_poisson);
+  t.check(p.yielded_poisson >= 0 && p.yielded_poisson < 0.5, "yielded_poisson",
+          fmt::format("must be in [0, 0.5) (got {})", p.yielded_poisson));
+  p.yield_overshoot = t.optional_quantity("yield_overshoot", io::dims::none, p.yield_overshoot);
+  t.check(p.yield_overshoot > 0 && p.yield_overshoot < 1, "yield_overshoot",
+          fmt::format("must be in (0, 1) (got {})", p.yield_overshoot));
+  s.increments = t.optional<int>("increments", s.increments);
+  t.check(s.increments >= 1 && s.increments <= 1000000, "increments",
+          fmt::format("must be in [1, 1e6] (got {})", s.increments));
   return s;
 }
 
@@ -201,7 +234,19 @@ template <int dim>
 StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
     : spec_(spec),
       settings_(spec.settings<StaticSolidSettings>("static_solid")),
-      materials_(solid_materials<dim>(spec, "static_solid")) {}
+      materials_(solid_materials<dim>(spec, "static_solid")),
+      plastic_(plastic_materials(spec)) {
+  for (const auto& b : spec.boundaries)
+    if (b.type == "displacement" || b.type == "traction") {
+      const LoadHistory h = LoadHistory::of(b, spec.simulation.end_time);
+      incremental_ = incremental_ || h.type() != LoadHistory::Type::constant;
+      history_.emplace(b.name, h);
+    }
+  for (const auto& p : plastic_) incremental_ = incremental_ || p.has_value();
+  if (incremental_ && !(spec.simulation.end_time > 0))
+    throw InputError(fmt::format("{}: key 'simulation.end_time': load steps (an elastic-plastic material or a load "
+                                 "history) need end_time > 0, the end of the load path", spec.file));
+}
 
 template <int dim>
 std::span<const Vec<dim>> StaticSolidScheme<dim>::reference_positions(const scheme::Context<dim>& ctx) const {
@@ -242,18 +287,24 @@ void StaticSolidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
   store.template add<ryushi::field::Rotation>();
   store.template add<ryushi::field::Divergence>();
   add_recovered_fields<dim>(store);
+  if (std::any_of(plastic_.begin(), plastic_.end(), [](const auto& p) { return p.has_value(); }))
+    add_plastic_fields<dim>(store);
 }
 
 template <int dim>
 void StaticSolidScheme<dim>::initialize(scheme::Context<dim>& ctx) {
   build(ctx);
   // 5-6. The first solve and the recovery of the fields.
-  solve(ctx);
+  solve(ctx, ctx.time);
+  if (event_)
+    throw NumericalError(fmt::format("static solid: no equilibrium under the loads at t = {} s: {}", ctx.time,
+                                     event_->message));
 }
 
 template <int dim>
 scheme::SchemeState StaticSolidScheme<dim>::checkpoint_state() const {
-  scheme::SchemeState state{{"solves", {static_cast<double>(solves_), solve_seconds_}}};
+  scheme::SchemeState state{{"solves", {static_cast<double>(solves_), solve_seconds_}},
+                            {"plastic", {static_cast<double>(plastic_iterations_), static_cast<double>(halvings_)}}};
   for (const auto& [key, value] : stats_) state["statistic." + key] = {value};
   return state;
 }
@@ -264,6 +315,10 @@ void StaticSolidScheme<dim>::resume(scheme::Context<dim>& ctx, const scheme::Sch
   const auto& solves = scheme::state_entry(state, "solves", 2);
   solves_ = static_cast<long>(solves[0]);
   solve_seconds_ = solves[1];
+  const auto& plastic = scheme::state_entry(state, "plastic", 2);
+  plastic_iterations_ = static_cast<long>(plastic[0]);
+  halvings_ = static_cast<long>(plastic[1]);
+  loaded_ = true;
   stats_.clear();
   for (const auto& [key, values] : state)
     if (key.rfind("statistic.", 0) == 0 && values.size() == 1) stats_[key.substr(10)] = values[0];
@@ -344,16 +399,18 @@ void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   stats_["surface_particles"] = traction_rows;  // traction-condition rows (surface = traction)
   stats_["fit_particles"] = fit_rows;           // least-squares rows at truncated neighbourhoods
   for (const auto& [name, count] : loads.selected) stats_["boundary_particles." + name] = count;
+  split_loads_by_history(ctx, material);
 }
 
 template <int dim>
 void StaticSolidScheme<dim>::step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) {
-  solve(ctx);
+  solve(ctx, ctx.time + dt);
+  if (event_) return;
   exchange.reached(scheme::ExchangePoint::structure_solved, ctx, dt);
 }
 
 template <int dim>
-void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx) {
+void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx, Real t) {
   using B = SolidBlock<dim>;
   auto& store = ctx.particles;
   // External forces (field::ExternalForce, a coupling's) on the loads of the boundaries.
@@ -373,7 +430,21 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx) {
       stats_[fmt::format("external_load_on_supports_{}", "xyz"[a])] = held[a];
     }
   }
+  const DenseVector external = extra;
+  if (incremental_) {
+    const DenseVector h = history_loads(t);
+    extra = extra.size() == h.size() ? DenseVector(extra + h) : h;
+  }
   require_finite_loads(ctx, extra);
+  if (std::any_of(plastic_.begin(), plastic_.end(), [](const auto& p) { return p.has_value(); })) {
+    note_.clear();
+    const long before = plastic_iterations_;
+    advance_plastic(ctx, external, ctx.time, t, 0);
+    note_ = fmt::format("load step: {} iterations", plastic_iterations_ - before);
+    stats_["plastic_iterations"] = static_cast<double>(plastic_iterations_);
+    stats_["step_halvings"] = static_cast<double>(halvings_);
+    return;
+  }
   SolidSolveResult solved;
   try {
     solved = solver_->solve(extra);

@@ -12,6 +12,13 @@
 //   4. recovery of strain, stress, von Mises stress and deformed positions (solid_recovery.hpp).
 // statistics(): unknowns, non_zeros, assembly_seconds, solve_seconds, iterations, residual,
 // preconditioner_seconds and preconditioner_non_zeros (the springs system; 0 without it).
+//
+// Load steps: where a material is elastic-plastic or a boundary has a load history
+// (load_history.hpp), the scheme is transient: the simulated time is the load parameter, each
+// time step one equilibrium at the loads of its end (the step: simulation.time_step, or
+// end_time / [static_solid] increments). Each boundary's share of the right-hand side is kept
+// apart and scaled by its history (load_rhs, solid_system.hpp); the matrix, and its
+// factorisation, are those of the first build. Elastic-plastic bodies: inelastic_solid.hpp.
 #include <memory>
 #include <set>
 
@@ -21,6 +28,10 @@
 #include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/neighbors/bond_list.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
+#include "ryushi/structure/inelastic_solid.hpp"
+#include "ryushi/structure/load_history.hpp"
+#include "ryushi/structure/particle_gradient.hpp"
+#include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/solid_solve.hpp"
 #include "ryushi/structure/solid_materials.hpp"
 #include "ryushi/structure/solid_system.hpp"
@@ -38,6 +49,8 @@ struct StaticSolidSettings {
   int surface_fit_order = 2;        ///< surface = traction: the near-surface fits, 2 (quadratic) or 3 (cubic)
   bool eliminate = false;           ///< solve the displacement-only system (R, D eliminated)
   AmgPreconditioner amg_preconditioner = AmgPreconditioner::automatic;
+  PlasticitySettings plasticity;    ///< keys plasticity, plastic_tolerance, ... (inelastic_solid.hpp)
+  int increments = 10;              ///< load steps over end_time when simulation.time_step is not given
   io::SourceRef source;             ///< the section, for errors
 };
 
@@ -62,7 +75,11 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   /// Stages 1-4 again, at the reference configuration in the particles' order now; the fields
   /// of the last solve are the checkpoint's.
   void resume(scheme::Context<dim>& ctx, const scheme::SchemeState& state) override;
-  bool transient() const override { return false; }
+  bool transient() const override { return incremental_; }
+  /// The load step, end_time / increments (+infinity when not incremental).
+  Real stable_time_step(const scheme::Context<dim>&) const override;
+  std::string progress_note() const override { return note_; }
+  std::optional<scheme::RunEvent> event() const override { return event_; }
   /// In a run with a transient scheme: a new solve under the loads now (the boundaries' and
   /// field::ExternalForce), then the exchange point structure_solved.
   void step(scheme::Context<dim>& ctx, Real dt, scheme::Exchange<dim>& exchange) override;
@@ -77,8 +94,34 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   /// Stages 1-4 at the reference configuration (field::ReferencePosition where present).
   void build(scheme::Context<dim>& ctx);
   void build_at_reference(scheme::Context<dim>& ctx);
-  /// 5. the solve with the external forces; 6. u, R, D and the recovered fields.
-  void solve(scheme::Context<dim>& ctx);
+  /// 5. the solve at the loads of time `t` with the external forces; 6. u, R, D and the
+  /// recovered fields. Elastic-plastic bodies: from the state in the fields (at ctx.time) to t.
+  void solve(scheme::Context<dim>& ctx, Real t);
+  /// The right-hand side beyond the assembled one (system_.rhs: every load at full value) at t:
+  /// sum over histories (f(t) - 1) rhs_h.
+  DenseVector history_loads(Real t) const;
+  /// The load step from the fields' state (time t0) to t1, halved where it does not converge;
+  /// false (event_ set) when even the smallest part fails. Writes the fields of each part.
+  /// `extra`: the external forces' right-hand side (empty: none); the histories' are added.
+  bool advance_plastic(scheme::Context<dim>& ctx, const DenseVector& extra, Real t0, Real t1, int depth);
+  /// What both methods of a load step take from the particles now.
+  struct StepSetup {
+    std::vector<const ElasticConstants*> material;  ///< per particle
+    std::vector<bool> solid;
+    std::vector<const J2Material*> plastic;         ///< per particle (null: elastic)
+    std::vector<Real> radius;
+    std::unique_ptr<ParticleGradient<dim>> gradient;
+    SolidLoads<dim> loads;                          ///< every boundary at full value
+    std::vector<std::pair<LoadHistory, SolidLoads<dim>>> by_history;
+    linsolve::SolverParams params;
+  };
+  StepSetup step_setup(scheme::Context<dim>& ctx) const;
+  /// The same by the seed's springs (inelastic_solid.hpp): the increment from t0 to t1 solved
+  /// with each particle's moduli of the step, repeated until the yield set settles.
+  bool advance_springs(scheme::Context<dim>& ctx, Real t0, Real t1, int depth);
+  /// The right-hand side of each load history (the boundaries that share it, gravity with the
+  /// constant one), checked to add up to system_.rhs.
+  void split_loads_by_history(scheme::Context<dim>& ctx, const std::vector<const ElasticConstants*>& material);
   /// The positions the bonds and system were built at: field::ReferencePosition where
   /// something moves the solid's particles (a two-way coupling keeps it), else the positions.
   std::span<const Vec<dim>> reference_positions(const scheme::Context<dim>& ctx) const;
@@ -95,6 +138,15 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   long solves_ = 0;
   double solve_seconds_ = 0;
   std::map<std::string, double> stats_;
+  // Load steps.
+  std::vector<std::optional<J2Material>> plastic_;   ///< per body
+  std::map<std::string, LoadHistory> history_;       ///< per displacement / traction boundary
+  bool incremental_ = false;
+  std::vector<std::pair<LoadHistory, DenseVector>> history_rhs_;  ///< derived in build()
+  long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0;
+  bool loaded_ = false;  ///< springs: the fields hold a loaded state (after the first solve)
+  std::string note_;
+  std::optional<scheme::RunEvent> event_;
 };
 
 /// Solver "static_solid": its name, [static_solid] section, boundary types and factories.

@@ -39,7 +39,7 @@ TEST(CaseErrors, UnknownKeySuggestsTheCloseOne) {
   expect_error(shape, "maxx", "bodies.water.shape.maxx", "did you mean 'max'?");
   const auto wrong_model = replace(small_case, "density = \"1000 kg/m^3\"",
                                    "density = \"1000 kg/m^3\"\nyoung = 5");
-  expect_error(wrong_model, "young = 5", "materials.water.young", "model 'elastic', not of model 'fluid'");
+  expect_error(wrong_model, "young = 5", "materials.water.young", "a key of the solid models, not of model 'fluid'");
 }
 
 TEST(CaseErrors, MissingRequiredKeyPointsAtItsTable) {

@@ -1,0 +1,183 @@
+#include "ryushi/structure/inelastic_solid.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ryushi/core/parallel.hpp"
+#include "ryushi/structure/solid_fields.hpp"
+#include "ryushi/structure/solid_system.hpp"
+
+namespace ryushi::structure {
+
+const io::EnumNames<PlasticityMethod>& plasticity_method_names() {
+  static const io::EnumNames<PlasticityMethod> names = {{"return_mapping", PlasticityMethod::return_mapping},
+                                                        {"springs", PlasticityMethod::springs}};
+  return names;
+}
+
+std::vector<std::optional<J2Material>> plastic_materials(const io::CaseSpec& spec) {
+  std::vector<std::optional<J2Material>> out(spec.bodies.size());
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    if (spec.bodies[b].kind != Kind::solid) continue;
+    const io::MaterialSpec* m = spec.find_material(spec.bodies[b].material);
+    if (m && m->model == "elastic_plastic") out[b] = J2Material::of(m->young, m->poisson, m->yield_stress, m->hardening);
+  }
+  return out;
+}
+
+template <int dim>
+void add_plastic_fields(ParticleStore<dim>& store) {
+  using namespace structure::field;
+  store.template add<PlasticStrainXX>();
+  store.template add<PlasticStrainYY>();
+  store.template add<PlasticStrainZZ>();
+  store.template add<PlasticStrainXY>();
+  if constexpr (dim == 3) {
+    store.template add<PlasticStrainYZ>();
+    store.template add<PlasticStrainXZ>();
+  }
+  store.template add<EquivalentPlasticStrain>();
+  store.template add<Yielded>();
+}
+
+template <int dim>
+std::vector<J2State> read_plastic_state(const ParticleStore<dim>& store) {
+  using namespace structure::field;
+  std::vector<J2State> out(static_cast<std::size_t>(store.local_count()));
+  if (!store.template has<EquivalentPlasticStrain>()) return out;
+  const auto& xx = store.template get<PlasticStrainXX>();
+  const auto& yy = store.template get<PlasticStrainYY>();
+  const auto& zz = store.template get<PlasticStrainZZ>();
+  const auto& xy = store.template get<PlasticStrainXY>();
+  const auto& alpha = store.template get<EquivalentPlasticStrain>();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    Tensor3& p = out[i].plastic_strain;
+    p(0, 0) = xx[i];
+    p(1, 1) = yy[i];
+    p(2, 2) = zz[i];
+    p(0, 1) = p(1, 0) = xy[i];
+    if constexpr (dim == 3) {
+      p(1, 2) = p(2, 1) = store.template get<PlasticStrainYZ>()[i];
+      p(0, 2) = p(2, 0) = store.template get<PlasticStrainXZ>()[i];
+    }
+    out[i].equivalent_plastic_strain = alpha[i];
+  }
+  return out;
+}
+
+template <int dim>
+void write_plastic_state(ParticleStore<dim>& store, const std::vector<J2State>& state,
+                         const std::vector<std::uint8_t>& yielded) {
+  using namespace structure::field;
+  add_plastic_fields(store);
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    const Tensor3& p = state[i].plastic_strain;
+    store.template get<PlasticStrainXX>()[i] = p(0, 0);
+    store.template get<PlasticStrainYY>()[i] = p(1, 1);
+    store.template get<PlasticStrainZZ>()[i] = p(2, 2);
+    store.template get<PlasticStrainXY>()[i] = p(0, 1);
+    if constexpr (dim == 3) {
+      store.template get<PlasticStrainYZ>()[i] = p(1, 2);
+      store.template get<PlasticStrainXZ>()[i] = p(0, 2);
+    }
+    store.template get<EquivalentPlasticStrain>()[i] = state[i].equivalent_plastic_strain;
+    store.template get<Yielded>()[i] = yielded[i];
+  }
+}
+
+template <int dim>
+Tensor3 particle_strain(const ParticleGradient<dim>& gradient, Index i, std::span<const Vec<dim>> u) {
+  const Tensor<dim> g = gradient.of(i, u);
+  Tensor3 e = Tensor3::Zero();
+  e.template topLeftCorner<dim, dim>() = 0.5 * (g + g.transpose());
+  return e;
+}
+
+template <int dim>
+ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const Vec<dim>> u,
+                                        const ParticleGradient<dim>& gradient,
+                                        const std::vector<const ElasticConstants*>& elastic,
+                                        const std::vector<const J2Material*>& plastic,
+                                        const std::vector<J2State>& committed) {
+  const std::size_t n = elastic.size();
+  ParticleReturn<dim> out;
+  out.state = committed;
+  out.stress.assign(n, Tensor3::Zero());
+  out.yielded.assign(n, 0);
+  out.ratio.assign(n, 1.0);
+  parallel_for(static_cast<Index>(sys.particle_of.size()), [&](Index k) {
+    const Index i = sys.particle_of[static_cast<std::size_t>(k)];
+    const auto ii = static_cast<std::size_t>(i);
+    const Tensor3 strain = particle_strain<dim>(gradient, i, u);
+    if (!plastic[ii]) {
+      out.stress[ii] = hooke_stress<dim>(Tensor<dim>(strain.template topLeftCorner<dim, dim>()), *elastic[ii]);
+      return;
+    }
+    const bool plane_stress = dim == 2 && !elastic[ii]->plane_strain;
+    const J2Return r = plane_stress ? j2_return_plane_stress(*plastic[ii], strain, committed[ii])
+                                    : j2_return(*plastic[ii], strain, committed[ii]);
+    out.stress[ii] = r.stress;
+    out.state[ii] = r.state;
+    out.yielded[ii] = r.yielded ? 1 : 0;
+    out.ratio[ii] = r.deviator_ratio;
+  });
+  return out;
+}
+
+template <int dim>
+ElasticConstants secant_constants(const ElasticConstants& c, Real ratio) {
+  if (ratio >= 1) return c;
+  ElasticConstants s = c;
+  const Real lambda3 = c.poisson * c.young / ((1 + c.poisson) * (1 - 2 * c.poisson));  // 3D lambda
+  const Real bulk = lambda3 + 2 * c.mu / 3;
+  s.mu = ratio * c.mu;
+  const Real lambda = bulk - 2 * s.mu / 3;
+  s.lambda = (dim == 3 || c.plane_strain) ? lambda : 2 * s.mu * lambda / (lambda + 2 * s.mu);
+  return s;
+}
+
+template <int dim>
+DenseVector stress_correction_rhs(const SolidSystem& sys, const ParticleGradient<dim>& gradient,
+                                  const std::vector<Tensor<dim>>& s) {
+  using B = SolidBlock<dim>;
+  DenseVector rhs = DenseVector::Zero(static_cast<Eigen::Index>(sys.particle_of.size()) * B::size);
+  const std::span<const Tensor<dim>> field(s);
+  parallel_for(static_cast<Index>(sys.particle_of.size()), [&](Index k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const Index i = sys.particle_of[kk];
+    Vec<dim> f;
+    if (sys.row_kind[kk] == SolidRow::traction) {
+      Vec<dim> n;
+      for (int a = 0; a < dim; ++a) n[a] = sys.normal[kk][static_cast<std::size_t>(a)];
+      f = s[static_cast<std::size_t>(i)] * n;
+    } else {
+      f = -gradient.divergence(i, field);
+    }
+    for (int a = 0; a < dim; ++a)
+      if (!(sys.prescribed[kk] & (1u << a))) rhs[k * B::size + B::u(a)] = sys.load_scale[kk] * f[a];
+  });
+  return rhs;
+}
+
+template std::vector<J2State> read_plastic_state<2>(const ParticleStore<2>&);
+template std::vector<J2State> read_plastic_state<3>(const ParticleStore<3>&);
+template void write_plastic_state<2>(ParticleStore<2>&, const std::vector<J2State>&, const std::vector<std::uint8_t>&);
+template void write_plastic_state<3>(ParticleStore<3>&, const std::vector<J2State>&, const std::vector<std::uint8_t>&);
+template void add_plastic_fields<2>(ParticleStore<2>&);
+template void add_plastic_fields<3>(ParticleStore<3>&);
+template Tensor3 particle_strain<2>(const ParticleGradient<2>&, Index, std::span<const Vec<2>>);
+template Tensor3 particle_strain<3>(const ParticleGradient<3>&, Index, std::span<const Vec<3>>);
+template ParticleReturn<2> return_at_particles<2>(const SolidSystem&, std::span<const Vec<2>>, const ParticleGradient<2>&,
+                                                  const std::vector<const ElasticConstants*>&,
+                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&);
+template ParticleReturn<3> return_at_particles<3>(const SolidSystem&, std::span<const Vec<3>>, const ParticleGradient<3>&,
+                                                  const std::vector<const ElasticConstants*>&,
+                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&);
+template ElasticConstants secant_constants<2>(const ElasticConstants&, Real);
+template ElasticConstants secant_constants<3>(const ElasticConstants&, Real);
+template DenseVector stress_correction_rhs<2>(const SolidSystem&, const ParticleGradient<2>&, const std::vector<Tensor<2>>&);
+template DenseVector stress_correction_rhs<3>(const SolidSystem&, const ParticleGradient<3>&, const std::vector<Tensor<3>>&);
+
+}  // namespace ryushi::structure

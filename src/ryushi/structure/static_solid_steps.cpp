@@ -1,0 +1,420 @@
+// Solver "static_solid": its load steps (static_solid_scheme.hpp, "Load steps"): the load
+// histories' right-hand sides and the elastic-plastic equilibrium of a step (inelastic_solid.hpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "ryushi/core/error.hpp"
+#include "ryushi/neighbors/domain_box.hpp"
+#include "ryushi/structure/solid_bonds.hpp"
+#include "ryushi/structure/solid_fields.hpp"
+#include "ryushi/structure/solid_recovery.hpp"
+#include "ryushi/structure/static_solid_parts.hpp"
+#include "ryushi/structure/static_solid_scheme.hpp"
+
+namespace ryushi::structure {
+
+using namespace detail;
+
+template <int dim>
+Real StaticSolidScheme<dim>::stable_time_step(const scheme::Context<dim>&) const {
+  if (!incremental_) return std::numeric_limits<Real>::infinity();
+  return spec_.simulation.end_time / settings_.increments;
+}
+
+template <int dim>
+DenseVector StaticSolidScheme<dim>::history_loads(Real t) const {
+  DenseVector extra = DenseVector::Zero(system_.rhs.size());
+  for (const auto& [h, rhs] : history_rhs_) extra += (h.factor(t) - 1) * rhs;
+  return extra;
+}
+
+namespace {
+
+/// The loads of each load history of the case (the boundaries that share it; gravity with the
+/// constant one), at full value.
+template <int dim>
+std::vector<std::pair<LoadHistory, SolidLoads<dim>>> loads_by_history(
+    const io::CaseSpec& spec, const std::map<std::string, LoadHistory>& history, const ParticleStore<dim>& store,
+    const std::vector<const ElasticConstants*>& material, const std::vector<Real>& density, Real l0) {
+  std::map<std::string, std::vector<std::string>> groups;  // description -> boundaries
+  std::map<std::string, LoadHistory> of_group;
+  groups["constant"];  // gravity goes with the constant loads
+  of_group.emplace("constant", LoadHistory::of(io::BoundarySpec{}, spec.simulation.end_time));
+  for (const auto& [name, h] : history) {
+    groups[h.description()].push_back(name);
+    of_group.emplace(h.description(), h);
+  }
+  std::vector<std::pair<LoadHistory, SolidLoads<dim>>> out;
+  for (const auto& [key, names] : groups) {
+    io::CaseSpec part = spec;
+    part.boundaries.clear();
+    for (const auto& b : spec.boundaries)
+      if (b.type == "symmetry" || std::find(names.begin(), names.end(), b.name) != names.end())
+        part.boundaries.push_back(b);
+    if (key != "constant") part.simulation.gravity.assign(part.simulation.gravity.size(), 0.0);
+    out.emplace_back(of_group.at(key), build_solid_loads<dim>(part, store, material, density, l0));
+  }
+  return out;
+}
+
+/// The right-hand side of `loads` in the layout of `sys` (surface = springs: tractions as forces).
+template <int dim>
+DenseVector rhs_of(const SolidSystem& sys, const SolidLoads<dim>& loads, SurfaceTreatment surface) {
+  std::vector<Vec<dim>> force = loads.body_force;
+  if (surface == SurfaceTreatment::springs)
+    for (std::size_t i = 0; i < force.size(); ++i) force[i] += loads.traction_force[i];
+  return load_rhs<dim>(sys, std::span<const Vec<dim>>(loads.fixed_value), std::span<const Vec<dim>>(loads.traction),
+                       std::span<const Vec<dim>>(force));
+}
+
+}  // namespace
+
+template <int dim>
+void StaticSolidScheme<dim>::split_loads_by_history(scheme::Context<dim>& ctx,
+                                                    const std::vector<const ElasticConstants*>& material) {
+  history_rhs_.clear();
+  if (!incremental_) return;
+  const auto& store = ctx.particles;
+  DenseVector sum = DenseVector::Zero(system_.rhs.size());
+  for (auto& [h, loads] : loads_by_history<dim>(spec_, history_, store, material, materials_.densities(store), ctx.l0)) {
+    DenseVector rhs = rhs_of<dim>(system_, loads, settings_.surface);
+    sum += rhs;
+    history_rhs_.emplace_back(h, std::move(rhs));
+  }
+  // The parts must add up to the assembled right-hand side (a corner shared by tractions of two
+  // histories would not: their normals are combined over both).
+  for (Eigen::Index r = 0; r < sum.size(); ++r) {
+    const Real scale = std::max(std::abs(system_.rhs[r]), 1e-12 * system_.rhs.cwiseAbs().maxCoeff());
+    if (std::abs(sum[r] - system_.rhs[r]) > 1e-9 * scale) {
+      const auto i = static_cast<std::size_t>(system_.particle_of[static_cast<std::size_t>(r / SolidBlock<dim>::size)]);
+      throw InputError(fmt::format("{}: solid particle {} at {} is loaded by boundaries of different load histories "
+                                   "that meet there (two tractions on a corner); give them one history",
+                                   spec_.file, store.template get<ryushi::field::Id>()[i],
+                                   neighbors::format_point<dim>(ctx.positions()[i])));
+    }
+  }
+}
+
+
+namespace {
+
+/// u of every particle from a system vector v (zero for the particles not in it).
+template <int dim>
+std::vector<Vec<dim>> displacements_of(const SolidSystem& sys, const DenseVector& v, std::size_t particles) {
+  using B = SolidBlock<dim>;
+  std::vector<Vec<dim>> u(particles, Vec<dim>::Zero());
+  for (std::size_t k = 0; k < sys.particle_of.size(); ++k)
+    for (int a = 0; a < dim; ++a)
+      u[static_cast<std::size_t>(sys.particle_of[k])][a] = v[static_cast<Eigen::Index>(k) * B::size + B::u(a)];
+  return u;
+}
+
+template <int dim>
+Real max_displacement(const DenseVector& v) {
+  using B = SolidBlock<dim>;
+  Real m = 0;
+  for (Eigen::Index o = 0; o < v.size(); o += B::size)
+    for (int a = 0; a < dim; ++a) m = std::max(m, std::abs(v[o + B::u(a)]));
+  return m;
+}
+
+/// Writes u, R, D of the system vector v into the fields.
+template <int dim>
+void write_solution(ParticleStore<dim>& store, const SolidSystem& sys, const DenseVector& v, bool add) {
+  using B = SolidBlock<dim>;
+  auto& u = store.template get<ryushi::field::Displacement>();
+  auto& rot = store.template get<ryushi::field::Rotation>();
+  auto& div = store.template get<ryushi::field::Divergence>();
+  const Real keep = add ? 1 : 0;
+  for (std::size_t k = 0; k < sys.particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(sys.particle_of[k]);
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) u[i][a] = keep * u[i][a] + v[o + B::u(a)];
+    if constexpr (dim == 2) rot[i] = keep * rot[i] + v[o + B::rotation(0)];
+    else for (int c = 0; c < 3; ++c) rot[i][c] = keep * rot[i][c] + v[o + B::rotation(c)];
+    div[i] = keep * div[i] + v[o + B::divergence];
+  }
+}
+
+}  // namespace
+
+template <int dim>
+typename StaticSolidScheme<dim>::StepSetup StaticSolidScheme<dim>::step_setup(scheme::Context<dim>& ctx) const {
+  const auto& store = ctx.particles;
+  StepSetup s;
+  s.material = materials_.of_particles(store);
+  s.solid = in_system(s.material);
+  const auto& body = store.template get<ryushi::field::Body>();
+  s.plastic.assign(s.material.size(), nullptr);
+  for (std::size_t i = 0; i < s.material.size(); ++i)
+    if (s.material[i] && plastic_[static_cast<std::size_t>(body[i])]) s.plastic[i] = &*plastic_[static_cast<std::size_t>(body[i])];
+  s.radius = particle_radii<dim>(store, s.solid, re_, ctx.l0, spec_.file);
+  s.gradient = std::make_unique<ParticleGradient<dim>>(reference_positions(ctx), bonds_, s.solid, re_, s.radius, symmetry_);
+  const std::vector<Real> density = materials_.densities(store);
+  s.loads = build_solid_loads<dim>(spec_, store, s.material, density, ctx.l0);
+  s.by_history = loads_by_history<dim>(spec_, history_, store, s.material, density, ctx.l0);
+  s.params = solver_params<dim>(spec_, settings_, solid_bodies(ctx));
+  return s;
+}
+
+template <int dim>
+bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const DenseVector& extra, Real t0, Real t1,
+                                             int depth) {
+  if (settings_.plasticity.method == PlasticityMethod::springs) return advance_springs(ctx, t0, t1, depth);
+  (void)extra;  // elastic-plastic bodies take no external (coupling) forces yet
+  auto& store = ctx.particles;
+  const PlasticitySettings& ps = settings_.plasticity;
+  StepSetup setup = step_setup(ctx);
+  const auto& material = setup.material;
+  const auto& solid = setup.solid;
+  const auto& plastic = setup.plastic;
+  const auto& radius = setup.radius;
+  const ParticleGradient<dim>& gradient = *setup.gradient;
+  const auto& loads = setup.loads;
+  const auto& by_history = setup.by_history;
+  const linsolve::SolverParams& params = setup.params;
+  const std::size_t n = material.size();
+  const std::vector<J2State> committed = read_plastic_state<dim>(store);
+  const auto& u0 = store.template get<ryushi::field::Displacement>();
+  const auto& r0 = store.template get<ryushi::field::Rotation>();
+  const auto& d0 = store.template get<ryushi::field::Divergence>();
+  DenseVector v = pack_unknowns<dim>(system_.particle_of, std::span<const Vec<dim>>(u0.data(), u0.size()),
+                                     std::span<const typename ryushi::field::Rotation::template type<dim>>(r0.data(), r0.size()),
+                                     std::span<const Real>(d0.data(), d0.size()));
+  std::vector<ElasticConstants> secant(n);
+  std::vector<const ElasticConstants*> secant_of(n, nullptr);
+  Real correction = 0, omega = 1;
+  std::vector<Real> history;
+  DenseVector previous_r;
+  int iterations = 0, growing = 0;
+  bool use_secant = false;  // the elastic rows, factorised once, until the iteration grows
+  SolidSystem secant_sys;
+  for (int k = 0; k < ps.max_iterations; ++k) {
+    iterations = k + 1;
+    const auto u = displacements_of<dim>(system_, v, n);
+    const ParticleReturn<dim> ret = return_at_particles<dim>(system_, std::span<const Vec<dim>>(u), gradient, material,
+                                                             plastic, committed);
+    if (!std::all_of(ret.stress.begin(), ret.stress.end(), [](const Tensor3& t) { return t.allFinite(); })) {
+      correction = std::numeric_limits<Real>::infinity();
+      break;
+    }
+    // The rows' moduli (elastic, or each particle's secant), and the stress they carry in
+    // excess of the returned one.
+    std::vector<Tensor<dim>> rest(n, Tensor<dim>::Zero());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!material[i]) continue;
+      secant[i] = plastic[i] && use_secant ? secant_constants<dim>(*material[i], ret.ratio[i]) : *material[i];
+      secant_of[i] = &secant[i];
+      if (!plastic[i]) continue;
+      const Tensor<dim> strain = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(u))
+                                     .template topLeftCorner<dim, dim>();
+      rest[i] = hooke_stress<dim>(strain, secant[i]).template topLeftCorner<dim, dim>() -
+                ret.stress[i].template topLeftCorner<dim, dim>();
+    }
+    DenseVector next;
+    try {
+      std::unique_ptr<SolidSolver<dim>> secant_solver;
+      if (use_secant) {
+        secant_sys = assemble_solid_system<dim>(system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_));
+        secant_solver = std::make_unique<SolidSolver<dim>>(secant_sys, params, settings_.eliminate);
+      }
+      const SolidSystem& sys = use_secant ? secant_sys : system_;
+      DenseVector rhs = stress_correction_rhs<dim>(sys, gradient, rest) - sys.rhs;
+      for (const auto& [h, part] : by_history) rhs += h.factor(t1) * rhs_of<dim>(sys, part, settings_.surface);
+      next = (use_secant ? *secant_solver : *solver_).solve(rhs).solution;
+    } catch (const SolverError& e) {
+      throw with_reasons(e, settings_);
+    }
+    if (!use_secant) {
+      // Aitken's relaxation of the elastic rows' fixed-point correction; three growing
+      // corrections in a row switch to the secant rows (a fully plastic region can make the
+      // elastic iteration diverge: the compact rows and the two-step divergence differ there).
+      DenseVector r = next - v;
+      if (previous_r.size() == r.size()) {
+        const DenseVector dr = r - previous_r;
+        const Real dd = dr.squaredNorm();
+        if (dd > 0) omega = std::clamp(-omega * previous_r.dot(dr) / dd, 0.05, 20.0);
+      }
+      const Real c = max_displacement<dim>(r) / std::max(max_displacement<dim>(next), 1e-300);
+      growing = !history.empty() && c > history.back() ? growing + 1 : 0;
+      if (growing >= 3) {
+        use_secant = true;
+        history.clear();
+        previous_r.resize(0);
+        ++secant_switches_;
+        continue;
+      }
+      next = v + omega * r;
+      previous_r = std::move(r);
+    }
+    ++plastic_iterations_;
+    ++solves_;
+    correction = max_displacement<dim>(DenseVector(next - v)) / std::max(max_displacement<dim>(next), 1e-300);
+    if (!use_secant) correction = max_displacement<dim>(previous_r) / std::max(max_displacement<dim>(next), 1e-300);
+    v = std::move(next);
+    if (!std::isfinite(correction)) break;
+    // Stalled: the correction did not fall by a tenth in the last 10 iterations (past the limit
+    // load it shrinks ever more slowly, or grows).
+    history.push_back(correction);
+    const std::size_t window = use_secant ? 5 : 10;  // secant iterations each refactorise
+    if (history.size() > 2 * window && correction > 0.9 * history[history.size() - window - 1]) break;
+    if (correction > ps.tolerance) continue;
+    // Converged: the state and stress of the displacement kept.
+    const auto uf = displacements_of<dim>(system_, v, n);
+    const ParticleReturn<dim> fin = return_at_particles<dim>(system_, std::span<const Vec<dim>>(uf), gradient, material,
+                                                             plastic, committed);
+    write_solution<dim>(store, system_, v, false);
+    write_plastic_state<dim>(store, fin.state, fin.yielded);
+    recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
+    write_stress_fields<dim>(store, fin.stress, solid);
+    stats_["yielded_particles"] = static_cast<double>(std::count(fin.yielded.begin(), fin.yielded.end(), std::uint8_t{1}));
+    stats_["last_step_iterations"] = k + 1;
+    stats_["secant_switches"] = static_cast<double>(secant_switches_);
+    loaded_ = true;
+    return true;
+  }
+  if (depth >= ps.step_halvings || t1 <= t0) {
+    event_ = scheme::RunEvent{"no_equilibrium",
+                              fmt::format("the load step to t = {:.6g} s found no equilibrium after {} halvings: {} "
+                                          "iterations left a correction of {:.3g} of max |u| (under load control, a "
+                                          "collapse: the load exceeds the limit load)",
+                                          t1, depth, iterations, correction),
+                              t0};
+    return false;
+  }
+  ++halvings_;
+  const Real tm = 0.5 * (t0 + t1);
+  return advance_plastic(ctx, extra, t0, tm, depth + 1) && advance_plastic(ctx, extra, tm, t1, depth + 1);
+}
+
+template <int dim>
+bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0, Real t1, int depth) {
+  using B = SolidBlock<dim>;
+  auto& store = ctx.particles;
+  const PlasticitySettings& ps = settings_.plasticity;
+  StepSetup setup = step_setup(ctx);
+  const auto& material = setup.material;
+  const auto& solid = setup.solid;
+  const auto& plastic = setup.plastic;
+  const auto& radius = setup.radius;
+  const ParticleGradient<dim>& gradient = *setup.gradient;
+  const auto& loads = setup.loads;
+  const auto& by_history = setup.by_history;
+  const linsolve::SolverParams& params = setup.params;
+  const std::size_t n = material.size();
+  const StressField<dim> committed = read_stress_fields<dim>(store);
+  const std::vector<J2State> state0 = read_plastic_state<dim>(store);
+  std::vector<std::uint8_t> yielded(n, 0);
+  if (store.template has<field::Yielded>()) {
+    const auto& y = store.template get<field::Yielded>();
+    yielded.assign(y.begin(), y.end());
+  }
+  std::vector<ElasticConstants> tangent(n);
+  std::vector<const ElasticConstants*> tangent_of(n, nullptr);
+  std::vector<Index> switching;
+  for (int k = 0; k < ps.max_iterations; ++k) {
+    // The moduli of the step: a yielded particle's springs nearly give way (E_y, nu_y).
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!material[i]) continue;
+      tangent[i] = yielded[i] && plastic[i] ? (dim == 2 ? elastic_constants<dim>(ps.yielded_stiffness * material[i]->young,
+                                                                                 ps.yielded_poisson, material[i]->plane_strain)
+                                                        : elastic_constants<dim>(ps.yielded_stiffness * material[i]->young,
+                                                                                 ps.yielded_poisson, false))
+                                            : *material[i];
+      tangent_of[i] = &tangent[i];
+    }
+    const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, tangent_of, loads, radius, settings_);
+    const SolidSystem sys = assemble_solid_system<dim>(in);
+    DenseVector increment = -sys.rhs;
+    // From the unloaded body at the first solve (a constant load is applied then).
+    for (const auto& [h, part] : by_history)
+      increment += (h.factor(t1) - (loaded_ ? h.factor(t0) : 0)) * rhs_of<dim>(sys, part, settings_.surface);
+    SolidSolveResult solved;
+    try {
+      SolidSolver<dim> solver(sys, params, settings_.eliminate);
+      solved = solver.solve(increment);
+    } catch (const SolverError& e) {
+      throw with_reasons(e, settings_);
+    }
+    ++plastic_iterations_;
+    ++solves_;
+    // The stress increment of each particle with its step's moduli, and the yield set it gives.
+    std::vector<Vec<dim>> du(n, Vec<dim>::Zero());
+    for (std::size_t b = 0; b < sys.particle_of.size(); ++b)
+      for (int a = 0; a < dim; ++a)
+        du[static_cast<std::size_t>(sys.particle_of[b])][a] = solved.solution[static_cast<Eigen::Index>(b) * B::size + B::u(a)];
+    StressField<dim> stress(n, Tensor3::Zero());
+    std::vector<J2State> state = state0;
+    std::vector<Index> unloading, overshooting;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!material[i]) continue;
+      const Tensor3 de = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(du));
+      const Tensor<dim> de_plane = de.template topLeftCorner<dim, dim>();
+      stress[i] = committed[i] + hooke_stress<dim>(de_plane, tangent[i]);
+      if (!plastic[i]) continue;
+      const Real q = mises(stress[i]), q0 = mises(committed[i]);
+      const Real yield = plastic[i]->yield_stress + plastic[i]->hardening * state0[i].equivalent_plastic_strain;
+      if (yielded[i]) {
+        const Tensor3 dev = de - de.trace() / 3 * Tensor3::Identity();
+        state[i].equivalent_plastic_strain += std::sqrt(2.0 / 3.0 * dev.cwiseProduct(dev).sum());
+        if (q < q0) unloading.push_back(static_cast<Index>(i));
+      } else if (q > (1 + ps.yield_overshoot) * yield) {
+        overshooting.push_back(static_cast<Index>(i));
+      }
+    }
+    switching.clear();
+    for (const Index i : overshooting.empty() ? unloading : overshooting)
+      switching.push_back(store.template get<ryushi::field::Id>()[static_cast<std::size_t>(i)]);
+    if (!overshooting.empty()) break;  // the step crosses the yield surface too far: halve it
+    if (unloading.empty()) {
+      // Commit: u, R, D grow by the increment; the stress, the state; the particles on the
+      // yield surface now are the yielded ones of the next step.
+      write_solution<dim>(store, sys, solved.solution, true);
+      for (std::size_t i = 0; i < n; ++i)
+        if (plastic[i])
+          yielded[i] = mises(stress[i]) >= (1 - ps.yield_overshoot) *
+                                               (plastic[i]->yield_stress +
+                                                plastic[i]->hardening * state[i].equivalent_plastic_strain);
+      write_plastic_state<dim>(store, state, yielded);
+      recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
+      write_stress_fields<dim>(store, stress, solid);
+      stats_["yielded_particles"] = static_cast<double>(std::count(yielded.begin(), yielded.end(), std::uint8_t{1}));
+      stats_["last_step_iterations"] = k + 1;
+      loaded_ = true;
+      return true;
+    }
+    for (const Index i : unloading) yielded[static_cast<std::size_t>(i)] = 0;  // elastic again
+  }
+  if (depth >= ps.step_halvings || t1 <= t0) {
+    std::string ids;
+    for (std::size_t k = 0; k < switching.size() && k < 10; ++k) ids += (k ? ", " : "") + std::to_string(switching[k]);
+    event_ = scheme::RunEvent{
+        "no_equilibrium",
+        fmt::format("the load step to t = {:.6g} s found no settled yield state after {} halvings: particles "
+                    "{}{} cross the yield surface by more than yield_overshoot or keep unloading", t1, depth, ids,
+                    switching.size() > 10 ? fmt::format(" and {} more", switching.size() - 10) : ""),
+        t0};
+    return false;
+  }
+  ++halvings_;
+  const Real tm = 0.5 * (t0 + t1);
+  return advance_springs(ctx, t0, tm, depth + 1) && advance_springs(ctx, tm, t1, depth + 1);
+}
+
+template Real StaticSolidScheme<2>::stable_time_step(const scheme::Context<2>&) const;
+template Real StaticSolidScheme<3>::stable_time_step(const scheme::Context<3>&) const;
+template DenseVector StaticSolidScheme<2>::history_loads(Real) const;
+template DenseVector StaticSolidScheme<3>::history_loads(Real) const;
+template void StaticSolidScheme<2>::split_loads_by_history(scheme::Context<2>&, const std::vector<const ElasticConstants*>&);
+template void StaticSolidScheme<3>::split_loads_by_history(scheme::Context<3>&, const std::vector<const ElasticConstants*>&);
+template bool StaticSolidScheme<2>::advance_plastic(scheme::Context<2>&, const DenseVector&, Real, Real, int);
+template bool StaticSolidScheme<3>::advance_plastic(scheme::Context<3>&, const DenseVector&, Real, Real, int);
+template bool StaticSolidScheme<2>::advance_springs(scheme::Context<2>&, Real, Real, int);
+template bool StaticSolidScheme<3>::advance_springs(scheme::Context<3>&, Real, Real, int);
+
+}  // namespace ryushi::structure
