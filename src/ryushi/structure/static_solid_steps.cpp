@@ -165,8 +165,11 @@ typename StaticSolidScheme<dim>::StepSetup StaticSolidScheme<dim>::step_setup(sc
 template <int dim>
 bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const DenseVector& extra, Real t0, Real t1,
                                              int depth) {
+  // Elastic-plastic bodies take no external (coupling) forces yet: refused, not ignored.
+  if (extra.size() > 0 && extra.cwiseAbs().maxCoeff() > 0)
+    throw InputError(fmt::format("{}: an elastic-plastic body under external forces (field external_force, a "
+                                 "coupling's): not supported yet; make its material elastic", spec_.file));
   if (settings_.plasticity.method == PlasticityMethod::springs) return advance_springs(ctx, t0, t1, depth);
-  (void)extra;  // elastic-plastic bodies take no external (coupling) forces yet
   auto& store = ctx.particles;
   const PlasticitySettings& ps = settings_.plasticity;
   StepSetup setup = step_setup(ctx);
@@ -188,6 +191,7 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
                                      std::span<const Real>(d0.data(), d0.size()));
   std::vector<ElasticConstants> secant(n);
   std::vector<const ElasticConstants*> secant_of(n, nullptr);
+  const DenseVector elastic_loads = history_loads(t1);
   Real correction = 0, omega = 1;
   std::vector<Real> history;
   DenseVector previous_r;
@@ -224,8 +228,15 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
         secant_solver = std::make_unique<SolidSolver<dim>>(secant_sys, params, settings_.eliminate);
       }
       const SolidSystem& sys = use_secant ? secant_sys : system_;
-      DenseVector rhs = stress_correction_rhs<dim>(sys, gradient, rest) - sys.rhs;
-      for (const auto& [h, part] : by_history) rhs += h.factor(t1) * rhs_of<dim>(sys, part, settings_.surface);
+      // The loads at t1 beyond sys.rhs: the elastic rows' are the histories' (history_loads);
+      // secant rows scale the rows differently, so theirs are built for them.
+      DenseVector rhs = stress_correction_rhs<dim>(sys, gradient, rest);
+      if (use_secant) {
+        rhs -= sys.rhs;
+        for (const auto& [h, part] : by_history) rhs += h.factor(t1) * rhs_of<dim>(sys, part, settings_.surface);
+      } else {
+        rhs += elastic_loads;
+      }
       next = (use_secant ? *secant_solver : *solver_).solve(rhs).solution;
     } catch (const SolverError& e) {
       throw with_reasons(e, settings_);
