@@ -144,7 +144,9 @@ Real ParticleRun<dim>::blow_up_speed() const {
 
 template <int dim>
 void ParticleRun<dim>::check_blow_up(Real limit, Real dt, Real dt0) const {
-  const bool too_short = std::isfinite(dt0) && dt < time_step_floor_fraction * dt0;
+  const bool vanishing_allowed = std::any_of(schemes_.schemes.begin(), schemes_.schemes.end(),
+                                             [](const auto& s) { return s->step_may_vanish(); });
+  const bool too_short = !vanishing_allowed && std::isfinite(dt0) && dt < time_step_floor_fraction * dt0;
   if (!ctx_.particles.template has<field::Velocity>()) {
     if (too_short)
       throw NumericalError(fmt::format("step {} (t = {:.6g} s): the time step {:.3g} s fell below {:g} of the first "

@@ -38,16 +38,70 @@ void check_name(const TableReader& parent, const std::string& name) {
   parent.check(ok, name, "a name may contain only letters, digits, '_' and '-'");
 }
 
+namespace {
+
+/// The keys of the inelastic models; each is refused in a model it does not belong to.
+void read_inelastic_keys(TableReader& t, MaterialSpec& m) {
+  const bool yields = m.model == "elastic_plastic" || m.model == "viscoplastic";
+  const auto positive = [&](const char* key, Real v, const char* what) {
+    t.check(v > 0 && std::isfinite(v), key, fmt::format("must be > 0 (got {}): {}", v, what));
+  };
+  const auto in_range = [&](const char* key, Real v, Real lo, Real hi, const char* what) {
+    t.check(v >= lo && v <= hi, key, fmt::format("must be in [{}, {}] (got {}): {}", lo, hi, v, what));
+  };
+  if (yields) {
+    m.yield_stress = t.required_quantity("yield_stress", dims::pressure);
+    positive("yield_stress", m.yield_stress, "the von Mises stress at which the material yields");
+    m.hardening = t.optional_quantity("hardening", dims::pressure, 0.0);
+    t.check(m.hardening >= 0 && std::isfinite(m.hardening), "hardening",
+            fmt::format("must be >= 0 (got {}): 0 is perfect plasticity", m.hardening));
+  } else {
+    for (const char* k : {"yield_stress", "hardening"})
+      reject(t, k, "a key of models 'elastic_plastic' and 'viscoplastic'");
+  }
+  if (m.model == "viscoplastic") {
+    m.viscosity = t.required_quantity("viscosity", dims::dynamic_viscosity);
+    positive("viscosity", m.viscosity, "eta = 1/gamma of the viscoplastic flow rule, in Pa s");
+  } else {
+    reject(t, "viscosity", "a key of model 'viscoplastic' (a fluid takes kinematic_viscosity)");
+  }
+  const char* creep_keys[] = {"creep_rate", "reference_stress", "creep_exponent", "damage_rate",
+                              "damage_stress_exponent", "damage_exponent", "critical_damage"};
+  if (m.model != "creep") {
+    for (const char* k : creep_keys) reject(t, k, "a key of model 'creep'");
+    return;
+  }
+  m.creep_rate = t.required_quantity("creep_rate", dims::rate);
+  positive("creep_rate", m.creep_rate, "the Norton creep rate at reference_stress, in 1/s");
+  m.reference_stress = t.required_quantity("reference_stress", dims::pressure);
+  positive("reference_stress", m.reference_stress, "the stress at which creep_rate and damage_rate are given");
+  m.creep_exponent = t.required_quantity("creep_exponent", dims::none);
+  in_range("creep_exponent", m.creep_exponent, 1, 20, "Norton's n");
+  m.damage_rate = t.optional_quantity("damage_rate", dims::rate, 0.0);
+  t.check(m.damage_rate >= 0 && std::isfinite(m.damage_rate), "damage_rate",
+          fmt::format("must be >= 0 (got {}): the damage rate of the undamaged material at reference_stress, "
+                      "in 1/s (0: no damage)", m.damage_rate));
+  m.damage_stress_exponent = t.optional_quantity("damage_stress_exponent", dims::none, m.creep_exponent);
+  in_range("damage_stress_exponent", m.damage_stress_exponent, 0, 20, "chi of Kachanov-Rabotnov's law");
+  m.damage_exponent = t.optional_quantity("damage_exponent", dims::none, m.creep_exponent);
+  in_range("damage_exponent", m.damage_exponent, 0, 50, "phi of Kachanov-Rabotnov's law");
+  m.critical_damage = t.optional_quantity("critical_damage", dims::none, 0.99);
+  t.check(m.critical_damage > 0 && m.critical_damage < 1, "critical_damage",
+          fmt::format("must be in (0, 1) (got {}): the damage at which a particle ruptures", m.critical_damage));
+}
+
+}  // namespace
+
 MaterialSpec read_material(const std::string& name, TableReader& t, int dimension) {
   MaterialSpec m;
   m.name = name;
   m.source = t.ref();
-  m.model = t.required_choice("model", {"fluid", "elastic", "elastic_plastic"});
+  m.model = t.required_choice("model", {"fluid", "elastic", "elastic_plastic", "viscoplastic", "creep"});
   m.density = t.required_quantity("density", dims::density);
   t.check(m.density > 0, "density", fmt::format("must be > 0 (got {})", m.density));
   if (m.model == "fluid") {
-    for (const char* k : {"young", "poisson", "plane", "yield_stress", "hardening"})
-      reject(t, k, "a key of the solid models, not of model 'fluid'");
+    for (const char* k : {"young", "poisson", "plane"}) reject(t, k, "a key of the solid models, not of model 'fluid'");
+    read_inelastic_keys(t, m);
     m.kinematic_viscosity = t.optional_quantity("kinematic_viscosity", dims::kinematic_viscosity, 0);
     t.check(m.kinematic_viscosity >= 0, "kinematic_viscosity",
             fmt::format("must be >= 0 (got {})", m.kinematic_viscosity));
@@ -60,16 +114,7 @@ MaterialSpec read_material(const std::string& name, TableReader& t, int dimensio
             fmt::format("must be in [0, 0.5) (got {})", m.poisson));
     if (dimension == 3) reject(t, "plane", "only for 2D cases (plane stress or plane strain)");
     m.plane = t.optional_choice("plane", {"stress", "strain"}, "stress");
-    if (m.model == "elastic_plastic") {
-      m.yield_stress = t.required_quantity("yield_stress", dims::pressure);
-      t.check(m.yield_stress > 0 && std::isfinite(m.yield_stress), "yield_stress",
-              fmt::format("must be > 0 (got {}): the von Mises stress at which the material yields", m.yield_stress));
-      m.hardening = t.optional_quantity("hardening", dims::pressure, 0.0);
-      t.check(m.hardening >= 0 && std::isfinite(m.hardening), "hardening",
-              fmt::format("must be >= 0 (got {}): 0 is perfect plasticity", m.hardening));
-    } else {
-      for (const char* k : {"yield_stress", "hardening"}) reject(t, k, "a key of model 'elastic_plastic'");
-    }
+    read_inelastic_keys(t, m);
   }
   t.finish();
   return m;
@@ -105,7 +150,7 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
     const bool fits = m->model == wanted || (b.kind == Kind::solid && m->inelastic());
     t.check(fits, "material",
             fmt::format("material '{}' has model '{}', but a {} body needs model '{}'{}", m->name, m->model,
-                        to_string(b.kind), wanted, b.kind == Kind::solid ? " or 'elastic_plastic'" : ""));
+                        to_string(b.kind), wanted, b.kind == Kind::solid ? " (or 'elastic_plastic', 'viscoplastic', 'creep')" : ""));
   }
 
   // Geometry: exactly one of shape and csv_file.

@@ -75,15 +75,26 @@ struct RegionSpec {
 // --- materials ---------------------------------------------------------------------------------
 struct MaterialSpec {
   std::string name;
-  std::string model;            ///< "fluid", "elastic" or "elastic_plastic" (von Mises)
+  std::string model;            ///< "fluid", "elastic", "elastic_plastic", "viscoplastic" or "creep"
   Real density = 1000.0;        ///< kg/m^3
   Real kinematic_viscosity = 0; ///< m^2/s (fluid)
   Real young = 0;               ///< Pa (elastic)
   Real poisson = 0;             ///< - (elastic), in [0, 0.5)
   std::string plane = "stress"; ///< 2D elastic: "stress" or "strain"
   Real yield_stress = 0;        ///< Pa (elastic_plastic): the von Mises yield stress, > 0
-  Real hardening = 0;           ///< Pa (elastic_plastic): linear isotropic hardening modulus H, >= 0
-  bool inelastic() const { return model == "elastic_plastic"; }
+  Real hardening = 0;           ///< Pa (elastic_plastic, viscoplastic): linear isotropic hardening modulus H, >= 0
+  Real viscosity = 0;           ///< Pa s (viscoplastic): eta = 1 / gamma of (15), > 0
+  // creep (Norton with Kachanov-Rabotnov damage, references.md 4.3), written at a reference stress:
+  //   d eps_c / dt = creep_rate (q / (reference_stress (1 - w)))^creep_exponent
+  //   d w / dt     = damage_rate (q / reference_stress)^damage_stress_exponent / (1 - w)^damage_exponent
+  Real creep_rate = 0;          ///< 1/s, > 0
+  Real reference_stress = 0;    ///< Pa, > 0
+  Real creep_exponent = 1;      ///< n, in [1, 20]
+  Real damage_rate = 0;         ///< 1/s, >= 0 (0: no damage)
+  Real damage_stress_exponent = 1;  ///< chi, in [0, 20]
+  Real damage_exponent = 0;     ///< phi, in [0, 50]
+  Real critical_damage = 0.99;  ///< a particle whose damage reaches it has ruptured, in (0, 1)
+  bool inelastic() const { return model == "elastic_plastic" || model == "viscoplastic" || model == "creep"; }
   SourceRef source;
 };
 

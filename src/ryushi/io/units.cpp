@@ -44,7 +44,8 @@ std::string to_string(const Dimension& d) {
   static const std::pair<Dimension, const char*> named[] = {
       {dims::force, "N"},           {dims::pressure, "Pa"},
       {dims::velocity, "m/s"},      {dims::acceleration, "m/s^2"},
-      {dims::density, "kg/m^3"},    {dims::kinematic_viscosity, "m^2/s"}};
+      {dims::density, "kg/m^3"},    {dims::kinematic_viscosity, "m^2/s"},
+      {dims::rate, "1/s"},          {dims::dynamic_viscosity, "Pa s"}};
   for (const auto& [dim, name] : named)
     if (dim == d) return fmt::format("{} ({})", out, name);
   return out;
@@ -63,6 +64,7 @@ constexpr Symbol symbols[] = {
     {"m", 1.0, dims::length},
     {"g", 1e-3, dims::mass},
     {"s", 1.0, dims::time},
+    {"h", 3600.0, dims::time},
     {"K", 1.0, dims::temperature},
     {"N", 1.0, dims::force},
     {"Pa", 1.0, dims::pressure},
@@ -121,6 +123,10 @@ Unit parse_unit(std::string_view text) {
   std::size_t i = 0;
   bool divide = false;
   bool expect_factor = true;  // at the start, or after '*' or '/'
+  if (s.size() > 1 && s[0] == '1' && trim(s.substr(1)).starts_with("/")) {  // "1/s"
+    i = 1;
+    expect_factor = false;
+  }
   while (i < s.size()) {
     const char c = s[i];
     if (std::isspace(static_cast<unsigned char>(c))) {
@@ -140,7 +146,7 @@ Unit parse_unit(std::string_view text) {
     const std::string_view name = s.substr(i, j - i);
     const auto factor = find_prefixed(name);
     if (!factor)
-      bad_unit(text, fmt::format("unknown unit '{}' (known: m g s K N Pa J W Hz, prefixes "
+      bad_unit(text, fmt::format("unknown unit '{}' (known: m g s h K N Pa J W Hz, prefixes "
                                  "G M k c m u n)", name));
     int power = 1;
     if (j < s.size() && s[j] == '^') {

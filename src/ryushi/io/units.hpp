@@ -4,9 +4,9 @@
 //
 // A unit is a product of factors, each a prefixed symbol with an optional integer power,
 // joined by '*', '/' or a space; '/' divides by the next factor only (left to right):
-//   unit   := factor ( ('*' | '/' | ' ') factor )*      or "" or "1" (dimensionless)
+//   unit   := ["1/"] factor ( ('*' | '/' | ' ') factor )*      or "" or "1" (dimensionless)
 //   factor := [prefix] symbol [ '^' integer ]
-//   symbol := m g s K N Pa J W Hz        prefix := G M k c m u µ n
+//   symbol := m g s h K N Pa J W Hz  (h: hour)       prefix := G M k c m u µ n
 // It evaluates to a scale to SI and a dimension (powers of kg, m, s, K):
 //   value_SI = number * scale,  e.g. "5 mm" -> 0.005 with dimension m^1.
 #include <array>
@@ -39,6 +39,8 @@ inline constexpr Dimension density{{1, -3, 0, 0}};
 inline constexpr Dimension pressure{{1, -1, -2, 0}};       ///< also stress, Young's modulus
 inline constexpr Dimension kinematic_viscosity{{0, 2, -1, 0}};
 inline constexpr Dimension force{{1, 1, -2, 0}};
+inline constexpr Dimension rate{{0, 0, -1, 0}};                 ///< 1/s (a strain or damage rate)
+inline constexpr Dimension dynamic_viscosity{{1, -1, -1, 0}};   ///< Pa s
 }  // namespace dims
 
 /// "kg m^-3", "m s^-2", "1" (dimensionless): the dimension in base units.

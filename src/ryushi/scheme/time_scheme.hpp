@@ -46,6 +46,9 @@ class TimeScheme {
   /// The largest step this scheme's stability allows from the current state, s (+infinity:
   /// no limit, the default).
   virtual Real stable_time_step(const Context<dim>&) const { return std::numeric_limits<Real>::infinity(); }
+  /// True where that step may fall without bound by design (creep before rupture), so the run
+  /// does not take a vanishing step for a blow-up.
+  virtual bool step_may_vanish() const { return false; }
   /// The speed this scheme's particles can be expected to reach, m/s, after initialize() (the
   /// fluid: sqrt(2 |g| H) over the height H of its water, its walls' speed); 0: no scale. The
   /// run stops as blown up when a particle moves faster than simulation.max_speed (default

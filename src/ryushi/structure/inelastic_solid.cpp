@@ -7,6 +7,7 @@
 
 #include "ryushi/core/parallel.hpp"
 #include "ryushi/structure/solid_fields.hpp"
+#include "ryushi/structure/solid_recovery.hpp"
 #include "ryushi/structure/solid_system.hpp"
 
 namespace ryushi::structure {
@@ -22,7 +23,22 @@ std::vector<std::optional<J2Material>> plastic_materials(const io::CaseSpec& spe
   for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
     if (spec.bodies[b].kind != Kind::solid) continue;
     const io::MaterialSpec* m = spec.find_material(spec.bodies[b].material);
-    if (m && m->model == "elastic_plastic") out[b] = J2Material::of(m->young, m->poisson, m->yield_stress, m->hardening);
+    if (!m || !m->inelastic()) continue;
+    J2Material j = J2Material::of(m->young, m->poisson, m->yield_stress, m->hardening);
+    if (m->model == "viscoplastic") {
+      j.flow = InelasticFlow::viscoplastic;
+      j.viscosity = m->viscosity;
+    } else if (m->model == "creep") {
+      j.flow = InelasticFlow::creep;
+      j.creep_rate = m->creep_rate;
+      j.reference_stress = m->reference_stress;
+      j.creep_exponent = m->creep_exponent;
+      j.damage_rate = m->damage_rate;
+      j.damage_stress_exponent = m->damage_stress_exponent;
+      j.damage_exponent = m->damage_exponent;
+      j.critical_damage = m->critical_damage;
+    }
+    out[b] = j;
   }
   return out;
 }
@@ -39,6 +55,7 @@ void add_plastic_fields(ParticleStore<dim>& store) {
     store.template add<PlasticStrainXZ>();
   }
   store.template add<EquivalentPlasticStrain>();
+  store.template add<Damage>();
   store.template add<Yielded>();
 }
 
@@ -52,6 +69,7 @@ std::vector<J2State> read_plastic_state(const ParticleStore<dim>& store) {
   const auto& zz = store.template get<PlasticStrainZZ>();
   const auto& xy = store.template get<PlasticStrainXY>();
   const auto& alpha = store.template get<EquivalentPlasticStrain>();
+  const auto& damage = store.template get<Damage>();
   for (std::size_t i = 0; i < out.size(); ++i) {
     Tensor3& p = out[i].plastic_strain;
     p(0, 0) = xx[i];
@@ -63,6 +81,7 @@ std::vector<J2State> read_plastic_state(const ParticleStore<dim>& store) {
       p(0, 2) = p(2, 0) = store.template get<PlasticStrainXZ>()[i];
     }
     out[i].equivalent_plastic_strain = alpha[i];
+    out[i].damage = damage[i];
   }
   return out;
 }
@@ -83,6 +102,7 @@ void write_plastic_state(ParticleStore<dim>& store, const std::vector<J2State>& 
       store.template get<PlasticStrainXZ>()[i] = p(0, 2);
     }
     store.template get<EquivalentPlasticStrain>()[i] = state[i].equivalent_plastic_strain;
+    store.template get<Damage>()[i] = state[i].damage;
     store.template get<Yielded>()[i] = yielded[i];
   }
 }
@@ -100,7 +120,7 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
                                         const ParticleGradient<dim>& gradient,
                                         const std::vector<const ElasticConstants*>& elastic,
                                         const std::vector<const J2Material*>& plastic,
-                                        const std::vector<J2State>& committed) {
+                                        const std::vector<J2State>& committed, Real time_step) {
   const std::size_t n = elastic.size();
   ParticleReturn<dim> out;
   out.state = committed;
@@ -116,8 +136,8 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
       return;
     }
     const bool plane_stress = dim == 2 && !elastic[ii]->plane_strain;
-    const J2Return r = plane_stress ? j2_return_plane_stress(*plastic[ii], strain, committed[ii])
-                                    : j2_return(*plastic[ii], strain, committed[ii]);
+    const J2Return r = plane_stress ? j2_return_plane_stress(*plastic[ii], strain, committed[ii], time_step)
+                                    : j2_return(*plastic[ii], strain, committed[ii], time_step);
     out.stress[ii] = r.stress;
     out.state[ii] = r.state;
     out.yielded[ii] = r.yielded ? 1 : 0;
@@ -129,13 +149,26 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
 template <int dim>
 ElasticConstants secant_constants(const ElasticConstants& c, Real ratio) {
   if (ratio >= 1) return c;
-  ElasticConstants s = c;
-  const Real lambda3 = c.poisson * c.young / ((1 + c.poisson) * (1 - 2 * c.poisson));  // 3D lambda
-  const Real bulk = lambda3 + 2 * c.mu / 3;
-  s.mu = ratio * c.mu;
-  const Real lambda = bulk - 2 * s.mu / 3;
-  s.lambda = (dim == 3 || c.plane_strain) ? lambda : 2 * s.mu * lambda / (lambda + 2 * s.mu);
-  return s;
+  const Real bulk = c.young / (3 * (1 - 2 * c.poisson));
+  const Real mu = ratio * c.mu;
+  return elastic_constants<dim>(9 * bulk * mu / (3 * bulk + mu), (3 * bulk - 2 * mu) / (2 * (3 * bulk + mu)),
+                                c.plane_strain);
+}
+
+template <int dim>
+ViscoplasticSpring viscoplastic_spring(const ElasticConstants& c, const J2Material& m, const J2State& state,
+                                       const Tensor3& stress, const Tensor3& direction, Real time_step) {
+  ViscoplasticSpring out;
+  out.compliance = time_step / (m.viscosity + time_step * m.hardening / 2);
+  out.offset = m.yield_stress + m.hardening * state.equivalent_plastic_strain;
+  out.moduli = secant_constants<dim>(c, 1 / (1 + 3 * c.mu * out.compliance));
+  const Tensor3 dev = stress - stress.trace() / 3 * Tensor3::Identity();
+  out.eigenstrain = 1.5 * out.compliance * (dev - out.offset * direction);
+  if (dim == 2 && !c.plane_strain)  // plane stress: eps_zz is free, the in-plane stress of the in-plane part
+    out.eigenstress = hooke_stress<dim>(Tensor<dim>(out.eigenstrain.template topLeftCorner<dim, dim>()), out.moduli);
+  else
+    out.eigenstress = 2 * out.moduli.mu * out.eigenstrain;
+  return out;
 }
 
 template <int dim>
@@ -171,12 +204,16 @@ template Tensor3 particle_strain<2>(const ParticleGradient<2>&, Index, std::span
 template Tensor3 particle_strain<3>(const ParticleGradient<3>&, Index, std::span<const Vec<3>>);
 template ParticleReturn<2> return_at_particles<2>(const SolidSystem&, std::span<const Vec<2>>, const ParticleGradient<2>&,
                                                   const std::vector<const ElasticConstants*>&,
-                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&);
+                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&, Real);
 template ParticleReturn<3> return_at_particles<3>(const SolidSystem&, std::span<const Vec<3>>, const ParticleGradient<3>&,
                                                   const std::vector<const ElasticConstants*>&,
-                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&);
+                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&, Real);
 template ElasticConstants secant_constants<2>(const ElasticConstants&, Real);
 template ElasticConstants secant_constants<3>(const ElasticConstants&, Real);
+template ViscoplasticSpring viscoplastic_spring<2>(const ElasticConstants&, const J2Material&, const J2State&,
+                                                   const Tensor3&, const Tensor3&, Real);
+template ViscoplasticSpring viscoplastic_spring<3>(const ElasticConstants&, const J2Material&, const J2State&,
+                                                   const Tensor3&, const Tensor3&, Real);
 template DenseVector stress_correction_rhs<2>(const SolidSystem&, const ParticleGradient<2>&, const std::vector<Tensor<2>>&);
 template DenseVector stress_correction_rhs<3>(const SolidSystem&, const ParticleGradient<3>&, const std::vector<Tensor<3>>&);
 

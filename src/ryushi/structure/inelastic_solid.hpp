@@ -83,19 +83,36 @@ struct ParticleReturn {
   std::vector<Real> ratio;           ///< q / q_trial: how far the return scaled the deviator (1: elastic)
 };
 
-/// The return of each plastic particle of `sys` from `committed` for the displacement u (per
-/// particle); elastic particles get Hooke's stress of their strain.
+/// The return of each inelastic particle of `sys` from `committed` for the displacement u (per
+/// particle) at the end of a step of `time_step`; elastic particles get Hooke's stress of their strain.
 template <int dim>
 ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const Vec<dim>> u,
                                         const ParticleGradient<dim>& gradient,
                                         const std::vector<const ElasticConstants*>& elastic,
                                         const std::vector<const J2Material*>& plastic,
-                                        const std::vector<J2State>& committed);
+                                        const std::vector<J2State>& committed, Real time_step);
 
 /// The constants of the secant stiffness of a returned particle: the shear modulus scaled by
 /// `ratio`, the bulk modulus kept (2D plane stress: the in-plane lambda of those).
 template <int dim>
 ElasticConstants secant_constants(const ElasticConstants& c, Real ratio);
+
+/// The seed's viscoplastic spring ((15)-(20)) of a particle over one step dt: an elastic spring in
+/// series with one of compliance c = dt / (eta + dt H / 2) (E_vp = 1/(dt gamma), (20), with the
+/// trapezoid hardening of (17)) that takes only the deviator: the shear modulus 1/mu' = 1/mu +
+/// 3c, the bulk modulus kept. With the flow direction n = s/q held over the step,
+/// d eps_vp = 3/2 c (s1 - sigma_off n), sigma_off = sigma_Y + H alpha, so the step's stress
+/// increment is C' : (d eps - eps*) with the eigenstrain eps* = 3/2 c (s0 - sigma_off n).
+struct ViscoplasticSpring {
+  ElasticConstants moduli;   ///< C' of the series springs
+  Tensor3 eigenstrain = Tensor3::Zero();
+  Tensor3 eigenstress = Tensor3::Zero();  ///< C' : eps* (plane stress: of its in-plane part)
+  Real compliance = 0;       ///< c, 1/Pa
+  Real offset = 0;           ///< sigma_off, Pa
+};
+template <int dim>
+ViscoplasticSpring viscoplastic_spring(const ElasticConstants& c, const J2Material& m, const J2State& state,
+                                       const Tensor3& stress, const Tensor3& direction, Real time_step);
 
 /// The right-hand side, in the layout of sys.rhs, that takes off a stress s_i (dim x dim, per
 /// particle) the rows carry in excess of the true one (the rows' stress minus the true stress):

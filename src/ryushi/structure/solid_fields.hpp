@@ -36,7 +36,10 @@ struct PlasticStrainXZ : ScalarField<Real> { static constexpr std::string_view l
 struct EquivalentPlasticStrain : ScalarField<Real> {
   static constexpr std::string_view label = "equivalent_plastic_strain";
 };
-/// 1 where the particle yielded in the last load step (its stress on the yield surface).
+/// w of Kachanov-Rabotnov's creep damage, in [0, 1]; at critical_damage the particle has ruptured.
+struct Damage : ScalarField<Real> { static constexpr std::string_view label = "damage"; };
+/// 1 where the particle yielded in the last load step (its stress on the yield surface; creep:
+/// where it crept).
 struct Yielded : ScalarField<std::uint8_t> { static constexpr std::string_view label = "yielded"; };
 
 /// The position the solid's bonds and system were built at (its reference configuration), m.

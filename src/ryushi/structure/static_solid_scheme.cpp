@@ -217,6 +217,9 @@ StaticSolidSettings read_static_solid_settings(io::TableReader& t) {
   p.yield_overshoot = t.optional_quantity("yield_overshoot", io::dims::none, p.yield_overshoot);
   t.check(p.yield_overshoot > 0 && p.yield_overshoot < 1, "yield_overshoot",
           fmt::format("must be in (0, 1) (got {})", p.yield_overshoot));
+  s.damage_increment = t.optional_quantity("damage_increment", io::dims::none, s.damage_increment);
+  t.check(s.damage_increment > 0 && s.damage_increment <= 0.5, "damage_increment",
+          fmt::format("must be in (0, 0.5] (got {})", s.damage_increment));
   s.increments = t.optional<int>("increments", s.increments);
   t.check(s.increments >= 1 && s.increments <= 1000000, "increments",
           fmt::format("must be in [1, 1e6] (got {})", s.increments));
@@ -242,7 +245,13 @@ StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
       incremental_ = incremental_ || h.type() != LoadHistory::Type::constant;
       history_.emplace(b.name, h);
     }
-  for (const auto& p : plastic_) incremental_ = incremental_ || p.has_value();
+  for (const auto& p : plastic_) {
+    incremental_ = incremental_ || p.has_value();
+    damaging_ = damaging_ || (p && p->flow == InelasticFlow::creep && p->damage_rate > 0);
+    if (p && p->flow == InelasticFlow::creep && settings_.plasticity.method == PlasticityMethod::springs)
+      throw InputError(fmt::format("{}: key 'static_solid.plasticity': \"springs\" has no creep; a creep material "
+                                   "needs \"return_mapping\"", spec.file));
+  }
   if (incremental_ && !(spec.simulation.end_time > 0))
     throw InputError(fmt::format("{}: key 'simulation.end_time': load steps (an elastic-plastic material or a load "
                                  "history) need end_time > 0, the end of the load path", spec.file));

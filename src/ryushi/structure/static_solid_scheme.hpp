@@ -51,6 +51,7 @@ struct StaticSolidSettings {
   AmgPreconditioner amg_preconditioner = AmgPreconditioner::automatic;
   PlasticitySettings plasticity;    ///< keys plasticity, plastic_tolerance, ... (inelastic_solid.hpp)
   int increments = 10;              ///< load steps over end_time when simulation.time_step is not given
+  Real damage_increment = 0.02;     ///< creep: the largest damage increment of a step (the automatic step)
   io::SourceRef source;             ///< the section, for errors
 };
 
@@ -76,8 +77,10 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   /// of the last solve are the checkpoint's.
   void resume(scheme::Context<dim>& ctx, const scheme::SchemeState& state) override;
   bool transient() const override { return incremental_; }
-  /// The load step, end_time / increments (+infinity when not incremental).
+  /// The load step, end_time / increments (+infinity when not incremental); with creep damage
+  /// at most the step in which the fastest-damaging particle's damage grows by damage_increment.
   Real stable_time_step(const scheme::Context<dim>&) const override;
+  bool step_may_vanish() const override { return damaging_; }
   std::string progress_note() const override { return note_; }
   std::optional<scheme::RunEvent> event() const override { return event_; }
   /// In a run with a transient scheme: a new solve under the loads now (the boundaries' and
@@ -142,6 +145,7 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::vector<std::optional<J2Material>> plastic_;   ///< per body
   std::map<std::string, LoadHistory> history_;       ///< per displacement / traction boundary
   bool incremental_ = false;
+  bool damaging_ = false;  ///< a creep material with damage
   std::vector<std::pair<LoadHistory, DenseVector>> history_rhs_;  ///< derived in build()
   long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0;
   bool loaded_ = false;  ///< springs: the fields hold a loaded state (after the first solve)

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "ryushi/core/error.hpp"
+#include "ryushi/core/parallel.hpp"
 #include "ryushi/neighbors/domain_box.hpp"
 #include "ryushi/structure/solid_bonds.hpp"
 #include "ryushi/structure/solid_fields.hpp"
@@ -21,9 +22,22 @@ namespace ryushi::structure {
 using namespace detail;
 
 template <int dim>
-Real StaticSolidScheme<dim>::stable_time_step(const scheme::Context<dim>&) const {
+Real StaticSolidScheme<dim>::stable_time_step(const scheme::Context<dim>& ctx) const {
   if (!incremental_) return std::numeric_limits<Real>::infinity();
-  return spec_.simulation.end_time / settings_.increments;
+  const Real step = spec_.simulation.end_time / settings_.increments;
+  if (!damaging_ || !ctx.particles.template has<field::Damage>()) return step;
+  // The fastest damage rate now (the stress of the last step held).
+  const auto& store = ctx.particles;
+  const auto& body = store.template get<ryushi::field::Body>();
+  const auto& damage = store.template get<field::Damage>();
+  const StressField<dim> stress = read_stress_fields<dim>(store);
+  const Real fastest = parallel_max(store.local_count(), Real{0}, [&](Index k) {
+    const auto i = static_cast<std::size_t>(k);
+    const auto b = static_cast<std::size_t>(body[i]);
+    if (b >= plastic_.size() || !plastic_[b] || damage[i] >= plastic_[b]->critical_damage) return Real{0};
+    return damage_rate(*plastic_[b], damage[i], mises(stress[i]));
+  });
+  return fastest > 0 ? std::min(step, settings_.damage_increment / fastest) : step;
 }
 
 template <int dim>
@@ -183,6 +197,13 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   const linsolve::SolverParams& params = setup.params;
   const std::size_t n = material.size();
   const std::vector<J2State> committed = read_plastic_state<dim>(store);
+  // Creep flows at the damage of the step's middle (from the committed stress), a midpoint rule.
+  std::vector<J2State> at_step = committed;
+  if (damaging_) {
+    const StressField<dim> stress0 = read_stress_fields<dim>(store);
+    for (std::size_t i = 0; i < n; ++i)
+      if (plastic[i]) at_step[i].damage = damage_after(*plastic[i], committed[i].damage, mises(stress0[i]), (t1 - t0) / 2);
+  }
   const auto& u0 = store.template get<ryushi::field::Displacement>();
   const auto& r0 = store.template get<ryushi::field::Rotation>();
   const auto& d0 = store.template get<ryushi::field::Divergence>();
@@ -202,7 +223,7 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     iterations = k + 1;
     const auto u = displacements_of<dim>(system_, v, n);
     const ParticleReturn<dim> ret = return_at_particles<dim>(system_, std::span<const Vec<dim>>(u), gradient, material,
-                                                             plastic, committed);
+                                                             plastic, at_step, t1 - t0);
     if (!std::all_of(ret.stress.begin(), ret.stress.end(), [](const Tensor3& t) { return t.allFinite(); })) {
       correction = std::numeric_limits<Real>::infinity();
       break;
@@ -277,8 +298,24 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     if (correction > ps.tolerance) continue;
     // Converged: the state and stress of the displacement kept.
     const auto uf = displacements_of<dim>(system_, v, n);
-    const ParticleReturn<dim> fin = return_at_particles<dim>(system_, std::span<const Vec<dim>>(uf), gradient, material,
-                                                             plastic, committed);
+    ParticleReturn<dim> fin = return_at_particles<dim>(system_, std::span<const Vec<dim>>(uf), gradient, material,
+                                                       plastic, at_step, t1 - t0);
+    // Creep damage grows with the step's stress; the first particle to reach critical_damage
+    // ends the run (rupture).
+    std::optional<std::size_t> ruptured;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!plastic[i]) continue;
+      fin.state[i].damage = damage_after(*plastic[i], committed[i].damage, mises(fin.stress[i]), t1 - t0);
+      if (!ruptured && fin.state[i].damage >= plastic[i]->critical_damage) ruptured = i;
+    }
+    if (ruptured) {
+      const auto& ids = store.template get<ryushi::field::Id>();
+      event_ = scheme::RunEvent{"rupture",
+                                fmt::format("particle {} at {} reached the critical damage {:g} at t = {:.6g} s",
+                                            ids[*ruptured], neighbors::format_point<dim>(ctx.positions()[*ruptured]),
+                                            plastic[*ruptured]->critical_damage, t1),
+                                t1};
+    }
     write_solution<dim>(store, system_, v, false);
     write_plastic_state<dim>(store, fin.state, fin.yielded);
     recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
@@ -318,30 +355,48 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
   const auto& by_history = setup.by_history;
   const linsolve::SolverParams& params = setup.params;
   const std::size_t n = material.size();
+  const Real dt = t1 - t0;
   const StressField<dim> committed = read_stress_fields<dim>(store);
   const std::vector<J2State> state0 = read_plastic_state<dim>(store);
+  const auto viscous = [&](std::size_t i) { return plastic[i] && plastic[i]->flow == InelasticFlow::viscoplastic; };
   std::vector<std::uint8_t> yielded(n, 0);
   if (store.template has<field::Yielded>()) {
     const auto& y = store.template get<field::Yielded>();
     yielded.assign(y.begin(), y.end());
   }
+  // Viscoplastic particles flow where their committed stress is past sigma_off, in its direction.
+  std::vector<Tensor3> direction(n, Tensor3::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!viscous(i)) continue;
+    const Real q = mises(committed[i]);
+    if (q > 0) direction[i] = (committed[i] - committed[i].trace() / 3 * Tensor3::Identity()) / q;
+    yielded[i] = q > plastic[i]->yield_stress + plastic[i]->hardening * state0[i].equivalent_plastic_strain;
+  }
   std::vector<ElasticConstants> tangent(n);
   std::vector<const ElasticConstants*> tangent_of(n, nullptr);
+  std::vector<ViscoplasticSpring> spring(n);
   std::vector<Index> switching;
   for (int k = 0; k < ps.max_iterations; ++k) {
-    // The moduli of the step: a yielded particle's springs nearly give way (E_y, nu_y).
+    // The moduli of the step: a yielded particle's springs nearly give way (E_y, nu_y); a
+    // viscoplastic one's are in series with its viscoplastic spring, which carries an eigenstrain.
+    std::vector<Tensor<dim>> eigenstress(n, Tensor<dim>::Zero());
     for (std::size_t i = 0; i < n; ++i) {
       if (!material[i]) continue;
-      tangent[i] = yielded[i] && plastic[i] ? (dim == 2 ? elastic_constants<dim>(ps.yielded_stiffness * material[i]->young,
-                                                                                 ps.yielded_poisson, material[i]->plane_strain)
-                                                        : elastic_constants<dim>(ps.yielded_stiffness * material[i]->young,
-                                                                                 ps.yielded_poisson, false))
-                                            : *material[i];
+      if (yielded[i] && viscous(i)) {
+        spring[i] = viscoplastic_spring<dim>(*material[i], *plastic[i], state0[i], committed[i], direction[i], dt);
+        tangent[i] = spring[i].moduli;
+        eigenstress[i] = spring[i].eigenstress.template topLeftCorner<dim, dim>();
+      } else if (yielded[i] && plastic[i]) {
+        tangent[i] = elastic_constants<dim>(ps.yielded_stiffness * material[i]->young, ps.yielded_poisson,
+                                            dim == 2 && material[i]->plane_strain);
+      } else {
+        tangent[i] = *material[i];
+      }
       tangent_of[i] = &tangent[i];
     }
     const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, tangent_of, loads, radius, settings_);
     const SolidSystem sys = assemble_solid_system<dim>(in);
-    DenseVector increment = -sys.rhs;
+    DenseVector increment = stress_correction_rhs<dim>(sys, gradient, eigenstress) - sys.rhs;
     // From the unloaded body at the first solve (a constant load is applied then).
     for (const auto& [h, part] : by_history)
       increment += (h.factor(t1) - (loaded_ ? h.factor(t0) : 0)) * rhs_of<dim>(sys, part, settings_.surface);
@@ -361,7 +416,7 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
         du[static_cast<std::size_t>(sys.particle_of[b])][a] = solved.solution[static_cast<Eigen::Index>(b) * B::size + B::u(a)];
     StressField<dim> stress(n, Tensor3::Zero());
     std::vector<J2State> state = state0;
-    std::vector<Index> unloading, overshooting;
+    std::vector<Index> unloading, overshooting, starting;
     for (std::size_t i = 0; i < n; ++i) {
       if (!material[i]) continue;
       const Tensor3 de = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(du));
@@ -370,7 +425,25 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
       if (!plastic[i]) continue;
       const Real q = mises(stress[i]), q0 = mises(committed[i]);
       const Real yield = plastic[i]->yield_stress + plastic[i]->hardening * state0[i].equivalent_plastic_strain;
-      if (yielded[i]) {
+      if (viscous(i)) {
+        if (!yielded[i]) {
+          if (q > yield) {  // flows in this step after all: in its trial direction
+            starting.push_back(static_cast<Index>(i));
+            direction[i] = (stress[i] - stress[i].trace() / 3 * Tensor3::Identity()) / q;
+          }
+          continue;
+        }
+        stress[i] -= spring[i].eigenstress;
+        const Real q1 = mises(stress[i]);
+        const Real d_alpha = spring[i].compliance * (q1 - spring[i].offset);
+        if (d_alpha < 0) {
+          unloading.push_back(static_cast<Index>(i));
+          continue;
+        }
+        const Tensor3 s1 = stress[i] - stress[i].trace() / 3 * Tensor3::Identity();
+        state[i].plastic_strain += 1.5 * spring[i].compliance * (s1 - spring[i].offset * direction[i]);
+        state[i].equivalent_plastic_strain += d_alpha;
+      } else if (yielded[i]) {
         const Tensor3 dev = de - de.trace() / 3 * Tensor3::Identity();
         state[i].equivalent_plastic_strain += std::sqrt(2.0 / 3.0 * dev.cwiseProduct(dev).sum());
         if (q < q0) unloading.push_back(static_cast<Index>(i));
@@ -382,12 +455,12 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
     for (const Index i : overshooting.empty() ? unloading : overshooting)
       switching.push_back(store.template get<ryushi::field::Id>()[static_cast<std::size_t>(i)]);
     if (!overshooting.empty()) break;  // the step crosses the yield surface too far: halve it
-    if (unloading.empty()) {
+    if (unloading.empty() && starting.empty()) {
       // Commit: u, R, D grow by the increment; the stress, the state; the particles on the
       // yield surface now are the yielded ones of the next step.
       write_solution<dim>(store, sys, solved.solution, true);
       for (std::size_t i = 0; i < n; ++i)
-        if (plastic[i])
+        if (plastic[i] && !viscous(i))
           yielded[i] = mises(stress[i]) >= (1 - ps.yield_overshoot) *
                                                (plastic[i]->yield_stress +
                                                 plastic[i]->hardening * state[i].equivalent_plastic_strain);
@@ -400,6 +473,7 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
       return true;
     }
     for (const Index i : unloading) yielded[static_cast<std::size_t>(i)] = 0;  // elastic again
+    for (const Index i : starting) yielded[static_cast<std::size_t>(i)] = 1;
   }
   if (depth >= ps.step_halvings || t1 <= t0) {
     std::string ids;

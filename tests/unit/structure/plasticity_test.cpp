@@ -49,7 +49,7 @@ TEST(J2Return, PlaneStressFindsTheStrainThatFreesSigmaZZ) {
   e(0, 0) = 3 * yield_stress / young;
   e(1, 1) = -poisson * e(0, 0);
   Real ezz = 0;
-  const J2Return r = j2_return_plane_stress(m, e, J2State{}, &ezz);
+  const J2Return r = j2_return_plane_stress(m, e, J2State{}, 0, &ezz);
   EXPECT_NEAR(r.stress(2, 2), 0, 1e-9 * yield_stress);
   EXPECT_TRUE(r.yielded);
   EXPECT_LT(ezz, 0);
