@@ -10,6 +10,9 @@ A case's `run` script (run under /usr/bin/python3) uses them to
 
 Metric line (one per metric, E and T relative errors in percent, pass when E <= T):
   metric NAME measured X reference Y error E tolerance T pass|fail
+A quantity that has no reference to compare with (a case whose reference is not public) is
+reported as a measured line instead, listed apart in the summary:
+  measured NAME X UNIT
 """
 import argparse
 import csv
@@ -74,6 +77,7 @@ class Report:
     def __init__(self, out_dir):
         self.out_dir = Path(out_dir)
         self.metrics = []
+        self.measured = []
 
     def add(self, name, measured, reference, tolerance_percent):
         """A metric compared by relative error; returns True if it passes."""
@@ -85,8 +89,17 @@ class Report:
                                  tolerance=tolerance_percent, status="pass" if ok else "fail"))
         return ok
 
+    def measure(self, name, value, unit):
+        """A quantity without a reference (no tolerance, no pass or fail)."""
+        if " " in name or " " in unit:
+            raise ValueError(f"measured name '{name}' or unit '{unit}' has a space")
+        self.measured.append((name, value, unit))
+
     def finish(self):
-        """Print the metric lines, write metrics.csv; the exit status (1 if any metric fails)."""
+        """Print the metric and measured lines, write metrics.csv; the exit status (1 if any
+        metric fails, or if the case reported nothing)."""
+        for name, value, unit in self.measured:
+            print(f"measured {name} {fmt(value)} {unit}")
         for m in self.metrics:
             print(metric_line(m))
         write_csv(self.out_dir / "metrics.csv", METRIC_FIELDS,
@@ -94,7 +107,7 @@ class Report:
         failed = [m["name"] for m in self.metrics if m["status"] != "pass"]
         if failed:
             print(f"FAILED: {', '.join(failed)}", file=sys.stderr)
-        return 1 if failed or not self.metrics else 0
+        return 1 if failed or not (self.metrics or self.measured) else 0
 
 
 def metric_line(m):
@@ -110,6 +123,17 @@ def parse_metric_line(line):
         return None
     return dict(name=w[1], measured=float(w[3]), reference=float(w[5]), error=float(w[7]),
                 tolerance=float(w[9]), status=w[10])
+
+
+def parse_measured_line(line):
+    """(name, value, unit) of a line `measured NAME X UNIT`, or None for other lines."""
+    w = line.split()
+    if len(w) != 4 or w[0] != "measured":
+        return None
+    try:
+        return w[1], float(w[2]), w[3]
+    except ValueError:
+        return None
 
 
 def write_csv(path, header, rows):

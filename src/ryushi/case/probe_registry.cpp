@@ -6,12 +6,13 @@
 #include "ryushi/case/registry.hpp"
 #include "ryushi/fluid/fluid_probes.hpp"
 #include "ryushi/fluid/wall_force_probe.hpp"
+#include "ryushi/structure/crack_probe.hpp"
 
 namespace ryushi::cases {
 
 std::vector<scheme::ProbeInfo> register_builtin_probes() {
   return {field_probe_info(), fluid::pressure_probe_info(), fluid::surface_elevation_probe_info(),
-          fluid::surge_front_probe_info(), fluid::wall_force_probe_info()};
+          fluid::surge_front_probe_info(), fluid::wall_force_probe_info(), structure::crack_length_probe_info()};
 }
 
 template <int dim>

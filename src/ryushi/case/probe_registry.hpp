@@ -11,7 +11,8 @@ namespace ryushi::cases {
 struct Registry;
 
 /// "field" (field_probe.hpp), "pressure", "surface_elevation", "surge_front"
-/// (fluid/fluid_probes.hpp), "wall_force" (fluid/wall_force_probe.hpp).
+/// (fluid/fluid_probes.hpp), "wall_force" (fluid/wall_force_probe.hpp), "crack_length"
+/// (structure/crack_probe.hpp).
 std::vector<scheme::ProbeInfo> register_builtin_probes();
 
 /// The probe of spec.type; InputError naming the probe for invalid keys (a non-positive

@@ -1,5 +1,6 @@
 #include "ryushi/io/case_body_reader.hpp"
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -88,6 +89,45 @@ void read_inelastic_keys(TableReader& t, MaterialSpec& m) {
   m.critical_damage = t.optional_quantity("critical_damage", dims::none, 0.99);
   t.check(m.critical_damage > 0 && m.critical_damage < 1, "critical_damage",
           fmt::format("must be in (0, 1) (got {}): the damage at which a particle ruptures", m.critical_damage));
+}
+
+/// A crack of body key `cracks`: 2D `from`, `to`; 3D `corners` (a planar convex polygon).
+CrackSpec read_crack(const std::string& name, TableReader& t, int dimension) {
+  CrackSpec c;
+  c.name = name;
+  c.source = t.ref();
+  const auto to_vec = [&](const Point& p) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < p.size(); ++a) v[static_cast<Eigen::Index>(a)] = p[a];
+    return v;
+  };
+  if (dimension == 2) {
+    reject(t, "corners", "a key of 3D cracks (a planar patch); a 2D crack is the segment from, to");
+    c.points = {t.required_vector("from", dims::length, 2), t.required_vector("to", dims::length, 2)};
+    t.check((to_vec(c.points[1]) - to_vec(c.points[0])).norm() > 0, "to", "the crack has no length: to = from");
+  } else {
+    for (const char* k : {"from", "to"}) reject(t, k, "a key of 2D cracks; a 3D crack is a planar patch: corners");
+    c.points = t.required_vectors("corners", dims::length, 3);
+    t.check(c.points.size() >= 3, "corners", fmt::format("a planar patch needs at least 3 corners (got {})", c.points.size()));
+    const Eigen::Vector3d o = to_vec(c.points[0]);
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    Real size = 0;
+    for (std::size_t k = 1; k + 1 < c.points.size(); ++k)
+      normal += (to_vec(c.points[k]) - o).cross(to_vec(c.points[k + 1]) - o);
+    for (const auto& p : c.points) size = std::max(size, (to_vec(p) - o).norm());
+    t.check(normal.norm() > 1e-12 * size * size, "corners", "the corners lie on a line: the patch has no area");
+    const Eigen::Vector3d n = normal.normalized();
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      t.check(std::abs(n.dot(to_vec(c.points[k]) - o)) <= 1e-9 * size, "corners",
+              fmt::format("corner {} is not in the plane of the others: a crack is a planar patch", k + 1));
+      const Eigen::Vector3d a = to_vec(c.points[k]), b = to_vec(c.points[(k + 1) % c.points.size()]),
+                            e = to_vec(c.points[(k + 2) % c.points.size()]);
+      t.check((b - a).cross(e - b).dot(n) > 0, "corners",
+              "the corners do not go round a convex polygon in order");
+    }
+  }
+  t.finish();
+  return c;
 }
 
 }  // namespace
@@ -268,6 +308,13 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
     t.check(b.kind == Kind::solid, "bonded_to", fmt::format("only solid bodies are bonded, not {}", to_string(b.kind)));
     b.bonded_to = t.required<std::vector<std::string>>("bonded_to");
     b.bonded_to_source = t.ref("bonded_to");
+  }
+  if (auto cracks = t.optional_table("cracks")) {
+    t.check(b.kind == Kind::solid, "cracks", fmt::format("only solid bodies have cracks, not {}", to_string(b.kind)));
+    for (auto& [crack_name, c] : cracks->sub_tables()) {
+      check_name(*cracks, crack_name);
+      b.cracks.push_back(read_crack(crack_name, c, d));
+    }
   }
   t.finish();
   return b;

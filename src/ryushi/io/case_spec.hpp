@@ -110,6 +110,14 @@ enum class Arrangement {
   conforming,  ///< rows on every edge and arc, the interior mapped or polar; normals from the shape
 };
 
+/// An initial crack of a solid body (body key `cracks`): no bond is made across it. 2D: the
+/// segment from `points[0]` to `points[1]`; 3D: the planar convex polygon of its corners.
+struct CrackSpec {
+  std::string name;
+  std::vector<Point> points;
+  SourceRef source;
+};
+
 struct BodySpec {
   std::string name;
   Kind kind = Kind::fluid;
@@ -129,6 +137,7 @@ struct BodySpec {
   /// within a body); the relation is symmetric. Other solid bodies stay apart.
   std::vector<std::string> bonded_to;
   SourceRef bonded_to_source;
+  std::vector<CrackSpec> cracks;  ///< solid bodies: initial cracks
   SourceRef source;
 };
 

@@ -18,6 +18,12 @@ const io::EnumNames<PlasticityMethod>& plasticity_method_names() {
   return names;
 }
 
+const io::EnumNames<PlasticSolver>& plastic_solver_names() {
+  static const io::EnumNames<PlasticSolver> names = {{"newton", PlasticSolver::newton},
+                                                     {"fixed_point", PlasticSolver::fixed_point}};
+  return names;
+}
+
 std::vector<std::optional<J2Material>> plastic_materials(const io::CaseSpec& spec) {
   std::vector<std::optional<J2Material>> out(spec.bodies.size());
   for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
@@ -56,6 +62,7 @@ void add_plastic_fields(ParticleStore<dim>& store) {
   }
   store.template add<EquivalentPlasticStrain>();
   store.template add<Damage>();
+  store.template add<Ruptured>();
   store.template add<Yielded>();
 }
 

@@ -3,16 +3,22 @@
 // solid's time steps, static_solid_scheme.hpp). Two methods ([static_solid] plasticity):
 //
 // "return_mapping" (the default): incremental J2 plasticity (j2_plasticity.hpp) with the radial
-//   return at each particle from its committed state (plastic strain, alpha).
-//   Solved by a fixed-point iteration: u_k -> strain (the quadratic-fit gradient) -> return ->
-//   the stress the rows carry in excess of the returned one is taken off as a load (its
+//   return at each particle from its committed state (plastic strain, alpha; viscoplastic and
+//   creep flows too). The load step solves v = G(v), G below, by Newton-Krylov ([static_solid]
+//   plastic_solver = "newton", the default): GMRES on (I - G'(v)) dv = G(v) - v with G' by a
+//   difference of G (the return's consistent tangent, plane stress and the rate forms
+//   included, without assembling it), then a backtracking line search on |v - G(v)|. G itself
+//   is one step of the fixed-point iteration of plastic_solver = "fixed_point": u_k -> strain
+//   (the quadratic-fit gradient) -> return -> the stress the rows carry in excess of the
+//   returned one is taken off as a load (its
 //   particle divergence on momentum rows, s n on traction rows) -> one solve. The rows are the
 //   elastic ones, factorised once for the run (a modified Newton method with the elastic
 //   tangent), with Aitken's relaxation; where the corrections grow three times in a row (a
 //   fully plastic region: there the compact rows and the two-step divergence differ, and a
 //   bar stretched past yield grew a mode by 1.14 per iteration) the step goes on with secant
 //   rows, assembled and factorised each iteration (each particle's shear modulus scaled by
-//   q / q_trial of its return, the bulk modulus kept). Any rows give the same equilibrium at
+//   q / q_trial of its return, at least yielded_stiffness, the bulk modulus kept; also where
+//   the iteration stalls). Any rows give the same equilibrium at
 //   convergence up to the O(l0^2) difference of the two discretisations. Converged when the
 //   correction of u is below `tolerance` of max |u|.
 // "springs" (the seed's, (13)-(14)): a yielded particle's springs get a small Young's modulus
@@ -46,9 +52,13 @@ namespace ryushi::structure {
 
 enum class PlasticityMethod { return_mapping, springs };
 const io::EnumNames<PlasticityMethod>& plasticity_method_names();
+/// How return_mapping solves a load step: Newton-Krylov, or the fixed point of the elastic rows.
+enum class PlasticSolver { newton, fixed_point };
+const io::EnumNames<PlasticSolver>& plastic_solver_names();
 
 struct PlasticitySettings {
   PlasticityMethod method = PlasticityMethod::return_mapping;
+  PlasticSolver solver = PlasticSolver::newton;  ///< return_mapping
   int max_iterations = 200;     ///< per load step
   Real tolerance = 1e-7;        ///< return_mapping: correction of u over max |u|
   int step_halvings = 8;        ///< a step that does not converge is halved at most this often

@@ -112,6 +112,11 @@ Real damage_rate(const J2Material& m, Real damage, Real q) {
          std::pow(std::max(1 - damage, 1e-12), m.damage_exponent);
 }
 
+Real creep_rate(const J2Material& m, Real damage, Real q) {
+  if (m.flow != InelasticFlow::creep) return 0;
+  return m.creep_rate * std::pow(q / (m.reference_stress * std::max(1 - damage, 1e-12)), m.creep_exponent);
+}
+
 Real damage_after(const J2Material& m, Real damage, Real q, Real time_step) {
   if (m.flow != InelasticFlow::creep || m.damage_rate <= 0 || time_step <= 0) return damage;
   const Real phi1 = m.damage_exponent + 1;

@@ -79,6 +79,9 @@ Real damage_after(const J2Material& m, Real damage, Real q, Real time_step);
 /// The damage rate dw/dt at von Mises stress q and damage w (creep; 0 for the other flows).
 Real damage_rate(const J2Material& m, Real damage, Real q);
 
+/// The creep rate d alpha/dt at von Mises stress q and damage w (creep; 0 for the other flows).
+Real creep_rate(const J2Material& m, Real damage, Real q);
+
 /// The stress scale of the material for tolerances: sigma_Y, or the creep reference stress.
 Real stress_scale(const J2Material& m);
 

@@ -33,7 +33,8 @@ std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vec
 
 template <int dim>
 neighbors::BondList<dim> solid_bonds(const scheme::Context<dim>& ctx, const std::vector<bool>& in_system,
-                                     std::span<const Real> radius, const std::function<bool(int, int)>& bonded) {
+                                     std::span<const Real> radius, const std::function<bool(int, int)>& bonded,
+                                     const std::function<bool(Index, Index)>& cut) {
   const Real re = ctx.laplacian.re;
   const auto x = ctx.positions();
   const auto& body = ctx.particles.template get<field::Body>();
@@ -41,7 +42,7 @@ neighbors::BondList<dim> solid_bonds(const scheme::Context<dim>& ctx, const std:
   return neighbors::BondList<dim>::from_neighbors(ctx.neighbors, x, [&](Index i, Index j) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
     return in_system[a] && in_system[b] && bonded(body[a], body[b]) &&
-           kernels::within_pair_radius((x[b] - x[a]).norm(), radius_of(a), radius_of(b));
+           kernels::within_pair_radius((x[b] - x[a]).norm(), radius_of(a), radius_of(b)) && !(cut && cut(i, j));
   });
 }
 
@@ -50,8 +51,10 @@ template std::vector<Real> particle_radii<2>(const ParticleStore<2>&, const std:
 template std::vector<Real> particle_radii<3>(const ParticleStore<3>&, const std::vector<bool>&, Real, Real,
                                              const std::string&);
 template neighbors::BondList<2> solid_bonds<2>(const scheme::Context<2>&, const std::vector<bool>&, std::span<const Real>,
-                                               const std::function<bool(int, int)>&);
+                                               const std::function<bool(int, int)>&,
+                                               const std::function<bool(Index, Index)>&);
 template neighbors::BondList<3> solid_bonds<3>(const scheme::Context<3>&, const std::vector<bool>&, std::span<const Real>,
-                                               const std::function<bool(int, int)>&);
+                                               const std::function<bool(int, int)>&,
+                                               const std::function<bool(Index, Index)>&);
 
 }  // namespace ryushi::structure

@@ -22,9 +22,10 @@ std::vector<Real> particle_radii(const ParticleStore<dim>& store, const std::vec
 
 /// The bonds between the particles with in_system[i] of the same body or of two bonded bodies
 /// (`bonded(a, b)` of their body ids), from ctx.neighbors (which must be current: built at the
-/// reference positions).
+/// reference positions), but for those `cut(i, j)` (an initial crack) refuses.
 template <int dim>
 neighbors::BondList<dim> solid_bonds(const scheme::Context<dim>& ctx, const std::vector<bool>& in_system,
-                                     std::span<const Real> radius, const std::function<bool(int, int)>& bonded);
+                                     std::span<const Real> radius, const std::function<bool(int, int)>& bonded,
+                                     const std::function<bool(Index, Index)>& cut = {});
 
 }  // namespace ryushi::structure

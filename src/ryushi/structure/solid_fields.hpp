@@ -38,6 +38,9 @@ struct EquivalentPlasticStrain : ScalarField<Real> {
 };
 /// w of Kachanov-Rabotnov's creep damage, in [0, 1]; at critical_damage the particle has ruptured.
 struct Damage : ScalarField<Real> { static constexpr std::string_view label = "damage"; };
+/// 1 where the particle has ruptured (its damage reached critical_damage), 2 where it broke
+/// loose with a fragment that carries no load: out of the system, no bond; 0 elsewhere.
+struct Ruptured : ScalarField<std::uint8_t> { static constexpr std::string_view label = "ruptured"; };
 /// 1 where the particle yielded in the last load step (its stress on the yield surface; creep:
 /// where it crept).
 struct Yielded : ScalarField<std::uint8_t> { static constexpr std::string_view label = "yielded"; };

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "ryushi/core/error.hpp"
+#include "ryushi/structure/solid_fields.hpp"
 
 namespace ryushi::structure {
 
@@ -54,18 +55,21 @@ SolidMaterials solid_materials(const io::CaseSpec& spec, const std::string& solv
 
 template <int dim>
 std::vector<const ElasticConstants*> SolidMaterials::of_particles(const ParticleStore<dim>& store) const {
-  const auto& kind = store.template get<field::ParticleKind>();
-  const auto& body = store.template get<field::Body>();
+  const auto& kind = store.template get<ryushi::field::ParticleKind>();
+  const auto& body = store.template get<ryushi::field::Body>();
   std::vector<const ElasticConstants*> out(static_cast<std::size_t>(store.local_count()), nullptr);
+  const std::vector<std::uint8_t>* ruptured =
+      store.template has<field::Ruptured>() ? &store.template get<field::Ruptured>() : nullptr;
   for (std::size_t k = 0; k < out.size(); ++k)
-    if (kind[k] == Kind::solid && solid[static_cast<std::size_t>(body[k])]) out[k] = &constants[static_cast<std::size_t>(body[k])];
+    if (kind[k] == Kind::solid && solid[static_cast<std::size_t>(body[k])] && !(ruptured && (*ruptured)[k]))
+      out[k] = &constants[static_cast<std::size_t>(body[k])];
   return out;
 }
 
 template <int dim>
 std::vector<Real> SolidMaterials::densities(const ParticleStore<dim>& store) const {
   const auto c = of_particles(store);
-  const auto& body = store.template get<field::Body>();
+  const auto& body = store.template get<ryushi::field::Body>();
   std::vector<Real> out(c.size(), 0.0);
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c[k]) out[k] = density[static_cast<std::size_t>(body[k])];
@@ -75,7 +79,7 @@ std::vector<Real> SolidMaterials::densities(const ParticleStore<dim>& store) con
 template <int dim>
 std::set<int> SolidMaterials::bodies_present(const ParticleStore<dim>& store) const {
   const auto c = of_particles(store);
-  const auto& body = store.template get<field::Body>();
+  const auto& body = store.template get<ryushi::field::Body>();
   std::set<int> out;
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c[k]) out.insert(body[k]);

@@ -26,7 +26,8 @@ struct SolidMaterials {
   /// Whether particles of bodies a and b are bonded (the same body, or a bonded pair).
   bool bonded(int a, int b) const { return a == b || bonded_pairs.count({std::min(a, b), std::max(a, b)}) > 0; }
 
-  /// The constants of each local particle now (nullptr for particles that are not solid).
+  /// The constants of each local particle now (nullptr for particles that are not solid, and
+  /// for those that have ruptured: field::Ruptured).
   template <int dim>
   std::vector<const ElasticConstants*> of_particles(const ParticleStore<dim>& store) const;
   /// The density of each local particle now (0 for particles that are not solid).

@@ -230,6 +230,10 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
     const auto& lr = local[static_cast<std::size_t>(k)];
     const auto& xi = in.x[static_cast<std::size_t>(i)];
     const std::string at = fmt::format("({}, {}{})", xi[0], xi[1], dim == 3 ? fmt::format(", {}", xi[dim - 1]) : std::string());
+    if (in.list_degenerate && (!(lr.density > 0) || lr.degenerate)) {
+      sys.degenerate.push_back(i);
+      continue;
+    }
     if (!(lr.density > 0))
       throw DomainError(fmt::format("solid particle {} at {} has no bond within re = {} m: it is "
                                     "not connected to its body", i, at, lr.re));
@@ -238,6 +242,7 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
                                     "the quadratic basis), so the gradient of (10) is undefined there",
                                     i, at, dim));
   }
+  if (!sys.degenerate.empty()) return sys;
   sys.normal.assign(static_cast<std::size_t>(blocks), {0, 0, 0});
   for (Index k = 0; k < blocks; ++k) {
     const auto& lr = local[static_cast<std::size_t>(k)];

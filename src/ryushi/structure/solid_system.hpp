@@ -158,6 +158,9 @@ struct SolidSystemInput {
   /// also see their partners' images. The caller prescribes u_axis = 0 on the plane's particles.
   std::vector<SymmetryPlane> symmetry;
   int surface_fit_order = 2;  ///< fits of the traction and fit rows: 2 (quadratic) or 3 (cubic; see above)
+  /// A particle without a bond, or whose bonds do not span the basis, is a DomainError; with
+  /// this set (a body that fractures) it is listed in SolidSystem::degenerate instead.
+  bool list_degenerate = false;
 };
 
 /// What kind of momentum row each particle got (for output and tests).
@@ -174,6 +177,9 @@ struct SolidSystem {
   std::vector<std::uint8_t> prescribed;
   /// Per block: the outward unit normal of its traction row (zero for the other rows; 2D: z = 0).
   std::vector<std::array<Real, 3>> normal;
+  /// With SolidSystemInput::list_degenerate: the particles whose rows are undefined (no bond, or
+  /// bonds that do not span the basis); the system is then not to be solved.
+  std::vector<Index> degenerate;
 };
 
 /// Block numbers for the particles with in_system[i] true, in index order (-1 for the others).

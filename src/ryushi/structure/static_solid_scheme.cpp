@@ -15,6 +15,7 @@
 #include "ryushi/neighbors/spatial_order.hpp"
 #include "ryushi/io/toml_table_reader.hpp"
 #include "ryushi/linsolve/solver_registry.hpp"
+#include "ryushi/structure/fracture.hpp"
 #include "ryushi/structure/solid_bonds.hpp"
 #include "ryushi/structure/solid_boundary.hpp"
 #include "ryushi/structure/solid_fields.hpp"
@@ -200,6 +201,7 @@ StaticSolidSettings read_static_solid_settings(io::TableReader& t) {
   s.amg_preconditioner = t.optional_enum("amg_preconditioner", amg_preconditioner_names(), s.amg_preconditioner);
   PlasticitySettings& p = s.plasticity;
   p.method = t.optional_enum("plasticity", plasticity_method_names(), p.method);
+  p.solver = t.optional_enum("plastic_solver", plastic_solver_names(), p.solver);
   p.tolerance = t.optional_quantity("plastic_tolerance", io::dims::none, p.tolerance);
   t.check(p.tolerance > 0 && p.tolerance < 1, "plastic_tolerance", fmt::format("must be in (0, 1) (got {})", p.tolerance));
   p.max_iterations = t.optional<int>("plastic_max_iterations", p.max_iterations);
@@ -244,6 +246,13 @@ StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
       const LoadHistory h = LoadHistory::of(b, spec.simulation.end_time);
       incremental_ = incremental_ || h.type() != LoadHistory::Type::constant;
       history_.emplace(b.name, h);
+    }
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b)
+    for (const auto& c : spec.bodies[b].cracks) {
+      cracks_.emplace_back(crack_names_.size(), geometry::Crack<dim>(c));
+      crack_names_.push_back(c.name);
+      crack_body_.push_back(static_cast<int>(b));
+      crack_source_.push_back(c.source);
     }
   for (const auto& p : plastic_) {
     incremental_ = incremental_ || p.has_value();
@@ -352,24 +361,63 @@ void StaticSolidScheme<dim>::build(scheme::Context<dim>& ctx) {
 template <int dim>
 void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   auto& store = ctx.particles;
-  const std::vector<const ElasticConstants*> material = materials_.of_particles(store);
-  const std::vector<bool> solid = in_system(material);
+  std::vector<const ElasticConstants*> material = materials_.of_particles(store);
+  std::vector<bool> solid = in_system(material);
   const std::set<int> bodies = solid_bodies(ctx);
   Stopwatch assembly;
 
-  // 1. Bonds of the reference configuration (solid_bonds.hpp).
+  // 1. Bonds of the reference configuration (solid_bonds.hpp), none across a crack.
   ctx.update_neighbors();
   re_ = ctx.laplacian.re;
   const std::vector<Real> radius = particle_radii<dim>(store, solid, re_, ctx.l0, spec_.file);
-  bonds_ = solid_bonds<dim>(ctx, solid, radius, [this](int a, int b) { return materials_.bonded(a, b); });
+  bonds_ = crack_free_bonds(ctx, solid, radius);
 
   // 2. Loads and constraints (solid_boundary.hpp; prepare() found every body held).
-  const SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
+  SolidLoads<dim> loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
+  // Ruptured particles (fracture.hpp): the parts that broke loose without a load leave the
+  // system; a loaded one is the separation of the body (Separation).
+  if (store.template has<field::Ruptured>()) {
+    for (;;) {
+      const std::vector<bool> live = in_system(materials_.of_particles(store));
+      const auto loose = loose_fragments<dim>(bonds_, live, ctx.positions(), loads);
+      if (loose.empty()) break;
+      auto& ruptured = store.template get<field::Ruptured>();
+      for (const LooseFragment& f : loose) {
+        if (f.loaded) {
+          Vec<dim> centre = Vec<dim>::Zero();
+          for (const Index i : f.particles) centre += ctx.positions()[static_cast<std::size_t>(i)];
+          throw Separation(fmt::format("the part of {} particles around {} has no bond left to what holds it: it "
+                                       "is free to {} under its load", f.particles.size(),
+                                       neighbors::format_point<dim>(centre / static_cast<Real>(f.particles.size())),
+                                       fmt::join(f.free, ", ")));
+        }
+        for (const Index i : f.particles) ruptured[static_cast<std::size_t>(i)] = 2;
+      }
+      material = materials_.of_particles(store);
+      solid = in_system(material);
+      bonds_ = crack_free_bonds(ctx, solid, particle_radii<dim>(store, solid, re_, ctx.l0, spec_.file));
+      loads = build_solid_loads<dim>(spec_, store, material, materials_.densities(store), ctx.l0);
+    }
+  }
   symmetry_ = loads.symmetry;
 
-  // 3. Assembly (solid_system.hpp).
-  const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_);
+  // 3. Assembly (solid_system.hpp). In a body that fractures, a particle left with too few
+  // bonds for its rows breaks loose as well (a loaded one: the separation).
+  SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_);
+  in.list_degenerate = store.template has<field::Ruptured>();
   system_ = assemble_solid_system<dim>(in);
+  if (!system_.degenerate.empty()) {
+    auto& ruptured = store.template get<field::Ruptured>();
+    for (const Index i : system_.degenerate) {
+      const auto k = static_cast<std::size_t>(i);
+      if (loads.traction[k].squaredNorm() > 0 || loads.traction_force[k].squaredNorm() > 0)
+        throw Separation(fmt::format("particle {} at {}, which carries a traction, has too few bonds left for its "
+                                     "rows", store.template get<ryushi::field::Id>()[k],
+                                     neighbors::format_point<dim>(ctx.positions()[k])));
+      ruptured[k] = 2;
+    }
+    return build_at_reference(ctx);
+  }
   stats_["assembly_seconds"] = assembly.seconds();
 
   // 4. The solver, set up once for every solve to come (solid_solve.hpp); its AMG hierarchy
@@ -409,6 +457,38 @@ void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   stats_["fit_particles"] = fit_rows;           // least-squares rows at truncated neighbourhoods
   for (const auto& [name, count] : loads.selected) stats_["boundary_particles." + name] = count;
   split_loads_by_history(ctx, material);
+}
+
+template <int dim>
+neighbors::BondList<dim> StaticSolidScheme<dim>::crack_free_bonds(const scheme::Context<dim>& ctx,
+                                                                  const std::vector<bool>& solid,
+                                                                  std::span<const Real> radius) {
+  const auto& body = ctx.particles.template get<ryushi::field::Body>();
+  const auto x = ctx.positions();
+  std::vector<long> cut_bonds(crack_names_.size(), 0);
+  const auto cut = [&](Index i, Index j) {
+    const int a = body[static_cast<std::size_t>(i)], b = body[static_cast<std::size_t>(j)];
+    for (const auto& [c, crack] : cracks_)
+      if ((crack_body_[c] == a || crack_body_[c] == b) &&
+          crack.cuts(x[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(j)])) {
+        ++cut_bonds[c];
+        return true;
+      }
+    return false;
+  };
+  auto bonds = solid_bonds<dim>(ctx, solid, radius, [this](int a, int b) { return materials_.bonded(a, b); },
+                                cracks_.empty() ? std::function<bool(Index, Index)>{} : cut);
+  // An initial crack that cuts no bond of its body lies outside it (checked on the first build:
+  // later, ruptured particles may have taken every bond it cut).
+  if (!cracks_checked_)
+    for (std::size_t c = 0; c < crack_names_.size(); ++c)
+      if (cut_bonds[c] == 0)
+        throw InputError(fmt::format("{}: crack '{}' of body '{}' cuts no bond of the body: it lies outside it, or "
+                                     "between its particles' bonds (shorter than a spacing)",
+                                     crack_source_[c].where(), crack_names_[c],
+                                     spec_.bodies[static_cast<std::size_t>(crack_body_[c])].name));
+  cracks_checked_ = true;
+  return bonds;
 }
 
 template <int dim>
@@ -452,6 +532,7 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx, Real t) {
     note_ = fmt::format("load step: {} iterations", plastic_iterations_ - before);
     stats_["plastic_iterations"] = static_cast<double>(plastic_iterations_);
     stats_["step_halvings"] = static_cast<double>(halvings_);
+    if (settings_.plasticity.solver == PlasticSolver::newton) stats_["krylov_iterations"] = static_cast<double>(krylov_iterations_);
     return;
   }
   SolidSolveResult solved;

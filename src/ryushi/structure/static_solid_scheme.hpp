@@ -22,6 +22,7 @@
 #include <memory>
 #include <set>
 
+#include "ryushi/geometry/crack.hpp"
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/io/enum_names.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
@@ -122,9 +123,16 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   /// The same by the seed's springs (inelastic_solid.hpp): the increment from t0 to t1 solved
   /// with each particle's moduli of the step, repeated until the yield set settles.
   bool advance_springs(scheme::Context<dim>& ctx, Real t0, Real t1, int depth);
+  /// The particles `ruptured` (indices) at time t: marked (field::Ruptured), the system built
+  /// again without them; the event "rupture" when the rest cannot carry the load (fracture.hpp).
+  void break_bonds(scheme::Context<dim>& ctx, const std::vector<std::size_t>& ruptured, Real t);
   /// The right-hand side of each load history (the boundaries that share it, gravity with the
   /// constant one), checked to add up to system_.rhs.
   void split_loads_by_history(scheme::Context<dim>& ctx, const std::vector<const ElasticConstants*>& material);
+  /// The bonds of the solid particles `solid` (solid_bonds), none across an initial crack;
+  /// InputError naming a crack that cuts none on the first build.
+  neighbors::BondList<dim> crack_free_bonds(const scheme::Context<dim>& ctx, const std::vector<bool>& solid,
+                                            std::span<const Real> radius);
   /// The positions the bonds and system were built at: field::ReferencePosition where
   /// something moves the solid's particles (a two-way coupling keeps it), else the positions.
   std::span<const Vec<dim>> reference_positions(const scheme::Context<dim>& ctx) const;
@@ -147,10 +155,16 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   bool incremental_ = false;
   bool damaging_ = false;  ///< a creep material with damage
   std::vector<std::pair<LoadHistory, DenseVector>> history_rhs_;  ///< derived in build()
-  long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0;
+  long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0, ruptured_ = 0, krylov_iterations_ = 0;
   bool loaded_ = false;  ///< springs: the fields hold a loaded state (after the first solve)
   std::string note_;
   std::optional<scheme::RunEvent> event_;
+  // Initial cracks (geometry::Crack), each with its index, name, body and source.
+  std::vector<std::pair<std::size_t, geometry::Crack<dim>>> cracks_;
+  std::vector<std::string> crack_names_;
+  std::vector<int> crack_body_;
+  std::vector<io::SourceRef> crack_source_;
+  bool cracks_checked_ = false;
 };
 
 /// Solver "static_solid": its name, [static_solid] section, boundary types and factories.

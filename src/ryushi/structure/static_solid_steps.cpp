@@ -10,7 +10,9 @@
 
 #include "ryushi/core/error.hpp"
 #include "ryushi/core/parallel.hpp"
+#include "ryushi/linsolve/matrix_free_gmres.hpp"
 #include "ryushi/neighbors/domain_box.hpp"
+#include "ryushi/structure/fracture.hpp"
 #include "ryushi/structure/solid_bonds.hpp"
 #include "ryushi/structure/solid_fields.hpp"
 #include "ryushi/structure/solid_recovery.hpp"
@@ -31,13 +33,19 @@ Real StaticSolidScheme<dim>::stable_time_step(const scheme::Context<dim>& ctx) c
   const auto& body = store.template get<ryushi::field::Body>();
   const auto& damage = store.template get<field::Damage>();
   const StressField<dim> stress = read_stress_fields<dim>(store);
+  // The largest of: the damage rate over damage_increment, and the creep rate over the strain
+  // q / (3 mu n) in which the creep relaxes the stress (the load step's iteration contracts
+  // by about 3 mu n d alpha / q per particle: kept below 1).
   const Real fastest = parallel_max(store.local_count(), Real{0}, [&](Index k) {
     const auto i = static_cast<std::size_t>(k);
     const auto b = static_cast<std::size_t>(body[i]);
     if (b >= plastic_.size() || !plastic_[b] || damage[i] >= plastic_[b]->critical_damage) return Real{0};
-    return damage_rate(*plastic_[b], damage[i], mises(stress[i]));
+    const J2Material& m = *plastic_[b];
+    const Real q = mises(stress[i]);
+    const Real creep = q > 0 ? creep_rate(m, damage[i], q) * 3 * m.mu * m.creep_exponent / q : 0;
+    return std::max(damage_rate(m, damage[i], q) / settings_.damage_increment, creep);
   });
-  return fastest > 0 ? std::min(step, settings_.damage_increment / fastest) : step;
+  return fastest > 0 ? std::min(step, 1 / fastest) : step;
 }
 
 template <int dim>
@@ -199,8 +207,8 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   const std::vector<J2State> committed = read_plastic_state<dim>(store);
   // Creep flows at the damage of the step's middle (from the committed stress), a midpoint rule.
   std::vector<J2State> at_step = committed;
+  const StressField<dim> stress0 = damaging_ ? read_stress_fields<dim>(store) : StressField<dim>(n, Tensor3::Zero());
   if (damaging_) {
-    const StressField<dim> stress0 = read_stress_fields<dim>(store);
     for (std::size_t i = 0; i < n; ++i)
       if (plastic[i]) at_step[i].damage = damage_after(*plastic[i], committed[i].damage, mises(stress0[i]), (t1 - t0) / 2);
   }
@@ -213,6 +221,133 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   std::vector<ElasticConstants> secant(n);
   std::vector<const ElasticConstants*> secant_of(n, nullptr);
   const DenseVector elastic_loads = history_loads(t1);
+  // Converged at v: the state and stress of the displacement kept.
+  const auto commit = [&](const DenseVector& v) {
+    const auto uf = displacements_of<dim>(system_, v, n);
+    ParticleReturn<dim> fin = return_at_particles<dim>(system_, std::span<const Vec<dim>>(uf), gradient, material,
+                                                       plastic, at_step, t1 - t0);
+    // Creep damage grows with the step's stress, the larger of its start and end (a particle
+    // whose own creep relaxes it within the step, at rupture, keeps the damage its stress
+    // drove); a particle that reaches critical_damage has ruptured (fracture.hpp).
+    std::vector<std::size_t> ruptured;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!plastic[i]) continue;
+      const Real q = std::max(mises(fin.stress[i]), damaging_ ? mises(stress0[i]) : 0.0);
+      fin.state[i].damage = damage_after(*plastic[i], committed[i].damage, q, t1 - t0);
+      if (fin.state[i].damage >= plastic[i]->critical_damage) {
+        ruptured.push_back(i);
+        fin.stress[i].setZero();
+      }
+    }
+    write_solution<dim>(store, system_, v, false);
+    write_plastic_state<dim>(store, fin.state, fin.yielded);
+    recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
+    write_stress_fields<dim>(store, fin.stress, solid);
+    stats_["yielded_particles"] = static_cast<double>(std::count(fin.yielded.begin(), fin.yielded.end(), std::uint8_t{1}));
+    stats_["secant_switches"] = static_cast<double>(secant_switches_);
+    loaded_ = true;
+    if (!ruptured.empty()) break_bonds(ctx, ruptured, t1);
+    return !event_;
+  };
+  // Not converged: the step is halved, or the run ends with an event.
+  const auto fail = [&](int iterations, Real correction) {
+    if ((depth >= ps.step_halvings || t1 <= t0) && ruptured_ > 0) {
+      // Not called a rupture: the body has not separated (that is Separation's), the step only
+      // did not converge, which near the end of a crack's run may be either.
+      event_ = scheme::RunEvent{"no_equilibrium",
+                                fmt::format("after {} particles ruptured, the load step to t = {:.6g} s found no "
+                                            "equilibrium of what is left ({} halvings, {} iterations left a correction "
+                                            "of {:.3g} of max |u|), though its bonds still join it to its supports",
+                                            ruptured_, t1, depth, iterations, correction),
+                                t0};
+      return false;
+    }
+    if (depth >= ps.step_halvings || t1 <= t0) {
+      event_ = scheme::RunEvent{"no_equilibrium",
+                                fmt::format("the load step to t = {:.6g} s found no equilibrium after {} halvings: {} "
+                                            "iterations left a correction of {:.3g} of max |u| (under load control, a "
+                                            "collapse: the load exceeds the limit load)",
+                                            t1, depth, iterations, correction),
+                                t0};
+      return false;
+    }
+    ++halvings_;
+    const Real tm = 0.5 * (t0 + t1);
+    return advance_plastic(ctx, extra, t0, tm, depth + 1) && advance_plastic(ctx, extra, tm, t1, depth + 1);
+  };
+  // Newton-Krylov on the fixed point v = G(v) of the elastic rows (G below: the return, the
+  // stress the rows carry in excess of it as a load, one back-substitution): (I - G'(v)) dv =
+  // G(v) - v by GMRES, G' by a difference of G, so the tangent is the return's consistent one
+  // (plane stress and the rate forms included); a backtracking line search on |v - G(v)|.
+  const auto fixed_point_map = [&](const DenseVector& at, bool* finite) {
+    const auto u = displacements_of<dim>(system_, at, n);
+    const ParticleReturn<dim> ret = return_at_particles<dim>(system_, std::span<const Vec<dim>>(u), gradient, material,
+                                                             plastic, at_step, t1 - t0);
+    std::vector<Tensor<dim>> rest(n, Tensor<dim>::Zero());
+    bool ok = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!plastic[i]) continue;
+      ok = ok && ret.stress[i].allFinite();
+      const Tensor<dim> strain = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(u))
+                                     .template topLeftCorner<dim, dim>();
+      rest[i] = hooke_stress<dim>(strain, *material[i]).template topLeftCorner<dim, dim>() -
+                ret.stress[i].template topLeftCorner<dim, dim>();
+    }
+    if (finite) *finite = ok;
+    ++solves_;
+    try {
+      return DenseVector(solver_->solve(DenseVector(stress_correction_rhs<dim>(system_, gradient, rest) + elastic_loads)).solution);
+    } catch (const SolverError& e) {
+      // The rows of a body that cracks can get too ill-conditioned to solve to the tolerance:
+      // then the step is cut (and, at the end of the halvings, it is the event's); before any
+      // rupture the rows are the case's, and their failure is its error.
+      if (ruptured_ == 0) throw with_reasons(e, settings_);
+      if (finite) *finite = false;
+      return DenseVector(DenseVector::Constant(at.size(), std::numeric_limits<Real>::quiet_NaN()));
+    }
+  };
+  if (ps.solver == PlasticSolver::newton) {
+    bool finite = true;
+    DenseVector residual = fixed_point_map(v, &finite) - v;
+    Real correction = 0;
+    int iterations = 0;
+    for (int k = 0; k < ps.max_iterations && finite; ++k) {
+      iterations = k + 1;
+      correction = max_displacement<dim>(residual) / std::max(max_displacement<dim>(v), 1e-300);
+      if (!std::isfinite(correction)) break;
+      if (correction <= ps.tolerance) {
+        stats_["last_step_iterations"] = k;
+        return commit(v);
+      }
+      const DenseVector g0 = residual + v;
+      const Real v_norm = v.norm();
+      const auto jacobian = [&](const DenseVector& w) {  // (I - G'(v)) w
+        const Real w_norm = w.norm();
+        if (w_norm == 0) return DenseVector(w);
+        const Real h = 1e-7 * (1 + v_norm) / w_norm;
+        ++krylov_iterations_;
+        return DenseVector(w - (fixed_point_map(DenseVector(v + h * w), nullptr) - g0) / h);
+      };
+      DenseVector dv;
+      linsolve::matrix_free_gmres(jacobian, residual, dv, 1e-3, 200, 50);
+      // Backtracking: the longest step of 1, 1/2, ... that lowers |v - G(v)|.
+      const Real r0 = residual.norm();
+      bool lowered = false;
+      for (Real lambda = 1; lambda > 1e-3; lambda /= 2) {
+        DenseVector trial = v + lambda * dv;
+        DenseVector r = fixed_point_map(trial, &finite) - trial;
+        if (finite && r.norm() < (1 - 1e-4 * lambda) * r0) {
+          v = std::move(trial);
+          residual = std::move(r);
+          lowered = true;
+          break;
+        }
+      }
+      ++plastic_iterations_;
+      if (!lowered) break;
+    }
+    return fail(iterations, correction);
+  }
   Real correction = 0, omega = 1;
   std::vector<Real> history;
   DenseVector previous_r;
@@ -233,7 +368,9 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     std::vector<Tensor<dim>> rest(n, Tensor<dim>::Zero());
     for (std::size_t i = 0; i < n; ++i) {
       if (!material[i]) continue;
-      secant[i] = plastic[i] && use_secant ? secant_constants<dim>(*material[i], ret.ratio[i]) : *material[i];
+      secant[i] = plastic[i] && use_secant
+                      ? secant_constants<dim>(*material[i], std::max(ret.ratio[i], ps.yielded_stiffness))
+                      : *material[i];
       secant_of[i] = &secant[i];
       if (!plastic[i]) continue;
       const Tensor<dim> strain = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(u))
@@ -260,7 +397,11 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
       }
       next = (use_secant ? *secant_solver : *solver_).solve(rhs).solution;
     } catch (const SolverError& e) {
-      throw with_reasons(e, settings_);
+      // The elastic rows are those of the first solve: their failure is the case's. Secant rows
+      // of a nearly relaxed region can be too ill-conditioned to solve: the step is cut.
+      if (!use_secant) throw with_reasons(e, settings_);
+      correction = std::numeric_limits<Real>::infinity();
+      break;
     }
     if (!use_secant) {
       // Aitken's relaxation of the elastic rows' fixed-point correction; three growing
@@ -291,53 +432,23 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     v = std::move(next);
     if (!std::isfinite(correction)) break;
     // Stalled: the correction did not fall by a tenth in the last 10 iterations (past the limit
-    // load it shrinks ever more slowly, or grows).
+    // load it shrinks ever more slowly, or grows). The elastic rows go on as secant rows first
+    // (where the material is much softer than elastic, creep near rupture, they contract slowly).
     history.push_back(correction);
     const std::size_t window = use_secant ? 5 : 10;  // secant iterations each refactorise
-    if (history.size() > 2 * window && correction > 0.9 * history[history.size() - window - 1]) break;
+    if (history.size() > 2 * window && correction > 0.9 * history[history.size() - window - 1]) {
+      if (use_secant) break;
+      use_secant = true;
+      history.clear();
+      previous_r.resize(0);
+      ++secant_switches_;
+      continue;
+    }
     if (correction > ps.tolerance) continue;
-    // Converged: the state and stress of the displacement kept.
-    const auto uf = displacements_of<dim>(system_, v, n);
-    ParticleReturn<dim> fin = return_at_particles<dim>(system_, std::span<const Vec<dim>>(uf), gradient, material,
-                                                       plastic, at_step, t1 - t0);
-    // Creep damage grows with the step's stress; the first particle to reach critical_damage
-    // ends the run (rupture).
-    std::optional<std::size_t> ruptured;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!plastic[i]) continue;
-      fin.state[i].damage = damage_after(*plastic[i], committed[i].damage, mises(fin.stress[i]), t1 - t0);
-      if (!ruptured && fin.state[i].damage >= plastic[i]->critical_damage) ruptured = i;
-    }
-    if (ruptured) {
-      const auto& ids = store.template get<ryushi::field::Id>();
-      event_ = scheme::RunEvent{"rupture",
-                                fmt::format("particle {} at {} reached the critical damage {:g} at t = {:.6g} s",
-                                            ids[*ruptured], neighbors::format_point<dim>(ctx.positions()[*ruptured]),
-                                            plastic[*ruptured]->critical_damage, t1),
-                                t1};
-    }
-    write_solution<dim>(store, system_, v, false);
-    write_plastic_state<dim>(store, fin.state, fin.yielded);
-    recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
-    write_stress_fields<dim>(store, fin.stress, solid);
-    stats_["yielded_particles"] = static_cast<double>(std::count(fin.yielded.begin(), fin.yielded.end(), std::uint8_t{1}));
     stats_["last_step_iterations"] = k + 1;
-    stats_["secant_switches"] = static_cast<double>(secant_switches_);
-    loaded_ = true;
-    return true;
+    return commit(v);
   }
-  if (depth >= ps.step_halvings || t1 <= t0) {
-    event_ = scheme::RunEvent{"no_equilibrium",
-                              fmt::format("the load step to t = {:.6g} s found no equilibrium after {} halvings: {} "
-                                          "iterations left a correction of {:.3g} of max |u| (under load control, a "
-                                          "collapse: the load exceeds the limit load)",
-                                          t1, depth, iterations, correction),
-                              t0};
-    return false;
-  }
-  ++halvings_;
-  const Real tm = 0.5 * (t0 + t1);
-  return advance_plastic(ctx, extra, t0, tm, depth + 1) && advance_plastic(ctx, extra, tm, t1, depth + 1);
+  return fail(iterations, correction);
 }
 
 template <int dim>
@@ -491,6 +602,36 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
   return advance_springs(ctx, t0, tm, depth + 1) && advance_springs(ctx, tm, t1, depth + 1);
 }
 
+template <int dim>
+void StaticSolidScheme<dim>::break_bonds(scheme::Context<dim>& ctx, const std::vector<std::size_t>& ruptured, Real t) {
+  auto& store = ctx.particles;
+  auto& flag = store.template add<field::Ruptured>();
+  for (const std::size_t i : ruptured) flag[i] = 1;
+  ruptured_ += static_cast<long>(ruptured.size());
+  stats_["ruptured_particles"] = static_cast<double>(ruptured_);
+  const auto& ids = store.template get<ryushi::field::Id>();
+  const std::string first = fmt::format("particle {} at {}", ids[ruptured.front()],
+                                        neighbors::format_point<dim>(ctx.positions()[ruptured.front()]));
+  // Without them the rest is built again; where it can no longer carry its load, the body has
+  // separated: the rupture of the specimen.
+  std::string why;
+  try {
+    build(ctx);
+    return;
+  } catch (const Separation& e) {
+    why = e.what();
+  } catch (const InputError& e) {
+    why = e.what();
+  } catch (const SolverError& e) {
+    why = e.what();
+  }
+  event_ = scheme::RunEvent{
+      "rupture",
+      fmt::format("at t = {:.6g} s {} particles reached the critical damage ({} first), {} in all: {}", t,
+                  ruptured.size(), first, ruptured_, why),
+      t};
+}
+
 template Real StaticSolidScheme<2>::stable_time_step(const scheme::Context<2>&) const;
 template Real StaticSolidScheme<3>::stable_time_step(const scheme::Context<3>&) const;
 template DenseVector StaticSolidScheme<2>::history_loads(Real) const;
@@ -500,6 +641,8 @@ template void StaticSolidScheme<3>::split_loads_by_history(scheme::Context<3>&, 
 template bool StaticSolidScheme<2>::advance_plastic(scheme::Context<2>&, const DenseVector&, Real, Real, int);
 template bool StaticSolidScheme<3>::advance_plastic(scheme::Context<3>&, const DenseVector&, Real, Real, int);
 template bool StaticSolidScheme<2>::advance_springs(scheme::Context<2>&, Real, Real, int);
+template void StaticSolidScheme<2>::break_bonds(scheme::Context<2>&, const std::vector<std::size_t>&, Real);
+template void StaticSolidScheme<3>::break_bonds(scheme::Context<3>&, const std::vector<std::size_t>&, Real);
 template bool StaticSolidScheme<3>::advance_springs(scheme::Context<3>&, Real, Real, int);
 
 }  // namespace ryushi::structure

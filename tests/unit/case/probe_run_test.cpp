@@ -18,7 +18,15 @@ TEST(ProbeRegistry, EveryReaderTypeIsBuilt) {
     io::ProbeSpec spec =
         probe_spec(p.schema.type, {Kind::fluid}, {{"point", {0.5, 0.5}}, {"radius", {0.1}}, {"direction", {1, 0}}});
     spec.field = "pressure";
-    EXPECT_NO_THROW(make_probe<2>(spec, setup2, r)) << p.schema.type;
+    // crack_length names a crack of a body of the case.
+    io::CaseSpec with_crack;
+    with_crack.bodies.emplace_back().cracks.push_back({"c", {{0.0, 0.0}, {1.0, 0.0}}, {}});
+    scheme::ProbeSetup setup = setup2;
+    if (p.schema.type == "crack_length") {
+      spec.options["crack"] = "c";
+      setup.spec = &with_crack;
+    }
+    EXPECT_NO_THROW(make_probe<2>(spec, setup, r)) << p.schema.type;
   }
   auto unknown = probe_spec("sonar", {Kind::fluid});
   EXPECT_THROW(make_probe<2>(unknown, setup2, r), InputError);

@@ -113,19 +113,6 @@ region = {{ bodies = ["bar"] }}
                      method, young, poisson, yield_stress, hardening, strain, extra);
 }
 
-/// The probe `name` of a run in the structure tests' temporary folder: rows (time, value).
-std::vector<std::pair<Real, Real>> probe(const std::string& run, const std::string& name) {
-  std::ifstream in(std::filesystem::temp_directory_path() / ("ryushi_structure_" + run) / "probes" / (name + ".csv"));
-  std::vector<std::pair<Real, Real>> rows;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const auto comma = line.find(',');
-    rows.emplace_back(std::stod(line.substr(0, comma)), std::stod(line.substr(comma + 1)));
-  }
-  return rows;
-}
-
 /// Uniaxial stress of the bar at total strain eps (E, sigma_Y, H).
 Real uniaxial(Real eps, Real hardening) {
   const Real sigma = young * eps;
@@ -142,7 +129,7 @@ TEST(Plasticity, BarPastYieldByTheReturnMapping) {
   for (const Real hardening : {0.0, 20e9}) {
     const auto summary = test::run_case(bar("return_mapping", hardening, strain), "bar_rm");
     EXPECT_EQ(summary.status, "done");
-    const auto mean = probe("bar_rm", "stress"), top = probe("bar_rm", "spread");
+    const auto mean = test::probe_rows("bar_rm", "stress"), top = test::probe_rows("bar_rm", "spread");
     ASSERT_EQ(mean.size(), 7u);
     for (std::size_t k = 1; k < mean.size(); ++k) {
       const Real expected = uniaxial(strain * mean[k].first, hardening);
@@ -158,7 +145,7 @@ TEST(Plasticity, BarPastYieldByTheSeedsSprings) {
   const Real strain = 3 * yield_stress / young;
   const auto summary = test::run_case(bar("springs", 0.0, strain), "bar_springs");
   EXPECT_EQ(summary.status, "done");
-  const auto mean = probe("bar_springs", "stress");
+  const auto mean = test::probe_rows("bar_springs", "stress");
   ASSERT_EQ(mean.size(), 7u);
   for (std::size_t k = 1; k < mean.size(); ++k) {
     const Real eps = strain * mean[k].first;
@@ -185,7 +172,7 @@ region = {{ shape = {{ type = "rectangle", min = [0.99, -0.1], max = [1.1, 0.3] 
   EXPECT_NE(summary.info.at("event").find("found no equilibrium"), std::string::npos);
   EXPECT_LT(summary.simulated_time, 1 / 1.2 + 1e-9);
   EXPECT_GT(summary.simulated_time, 1 / 1.2 - 1.0 / 6 / 256);  // to the smallest halving of a step
-  const auto mean = probe("bar_limit", "stress");
+  const auto mean = test::probe_rows("bar_limit", "stress");
   EXPECT_NEAR(mean.back().second, yield_stress, 2e-3 * yield_stress);
 }
 
@@ -196,7 +183,7 @@ TEST(LoadHistory, ARampScalesAnElasticBody) {
   text.replace(text.find("value = [0, 0.0]"), 16, fmt::format("value = [{}, 0.0]", 1e-4));
   const auto summary = test::run_case(text, "bar_elastic_ramp");
   EXPECT_EQ(summary.status, "done");
-  const auto mean = probe("bar_elastic_ramp", "stress");
+  const auto mean = test::probe_rows("bar_elastic_ramp", "stress");
   ASSERT_EQ(mean.size(), 7u);
   for (const auto& [t, s] : mean) EXPECT_NEAR(s, young * 1e-4 * t, 1e-6 * young * 1e-4);
 }

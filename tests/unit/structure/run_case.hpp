@@ -3,6 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <utility>
+#include <vector>
 #include <sstream>
 #include <string>
 
@@ -22,6 +25,19 @@ inline io::RunSummary run_case(const std::string& text, const std::string& name)
   options.progress = false;
   options.log = &log;
   return sim->run(options).summary;
+}
+
+/// The rows (time, first column) of probe `name` of the run NAME of run_case.
+inline std::vector<std::pair<Real, Real>> probe_rows(const std::string& run, const std::string& name) {
+  std::ifstream in(std::filesystem::temp_directory_path() / ("ryushi_structure_" + run) / "probes" / (name + ".csv"));
+  std::vector<std::pair<Real, Real>> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    rows.emplace_back(std::stod(line.substr(0, comma)), std::stod(line.substr(comma + 1)));
+  }
+  return rows;
 }
 
 }  // namespace ryushi::structure::test

@@ -157,19 +157,6 @@ damage_rate = "1e-3 1/h"
 damage_stress_exponent = 4
 damage_exponent = 6)";
 
-/// The probe `end` of a run: rows (time, value).
-std::vector<std::pair<Real, Real>> end_probe(const std::string& run) {
-  std::ifstream in(std::filesystem::temp_directory_path() / ("ryushi_structure_" + run) / "probes" / "end.csv");
-  std::vector<std::pair<Real, Real>> rows;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const auto comma = line.find(',');
-    rows.emplace_back(std::stod(line.substr(0, comma)), std::stod(line.substr(comma + 1)));
-  }
-  return rows;
-}
-
 TEST(Viscoplastic, BarUnderAConstantLoadFollowsTheUniaxialSolution) {
   // references.md 4.1: delta(t) = L (sigma0/E + (sigma0 - sigma_Y)/H (1 - exp(-gamma H t))),
   // tau = 0.05 s. Both methods integrate (17) by the trapezoid rule: at dt = tau/10 the
@@ -179,7 +166,7 @@ TEST(Viscoplastic, BarUnderAConstantLoadFollowsTheUniaxialSolution) {
     const std::string name = "vp_bar_" + method;
     const auto summary = test::run_case(bar(viscoplastic_steel, method, "end_time = 0.1\n", "interval = 0.005"), name);
     EXPECT_EQ(summary.status, "done") << method;
-    const auto rows = end_probe(name);
+    const auto rows = test::probe_rows(name, "end");
     ASSERT_EQ(rows.size(), 21u) << method;
     EXPECT_NEAR(rows.front().second, exact(0), 1e-9 * exact(0)) << method;  // elastic at t = 0
     for (const auto& [t, delta] : rows) EXPECT_NEAR(delta, exact(t), 1e-3 * exact(t)) << method << " t " << t;
@@ -193,11 +180,11 @@ TEST(Creep, BarCreepsToRuptureAtTheAnalyticTime) {
   std::string text = bar(creep_steel, "return_mapping", "end_time = \"200 h\"\n", "interval = \"1 h\"");
   const auto summary = test::run_case(text, "creep_bar");
   EXPECT_EQ(summary.status, "rupture");
-  EXPECT_NE(summary.info.at("event").find("reached the critical damage 0.99"), std::string::npos);
+  EXPECT_NE(summary.info.at("event").find("reached the critical damage"), std::string::npos);
   EXPECT_NEAR(summary.simulated_time, t_f, 0.02 * t_f);
   // The creep strain before rupture: eps_f (1 - (1 - t/t_f)^((phi+1-n)/(phi+1))), eps_f = rate /
   // (damage_rate (phi + 1 - n)) = 5e-3.
-  for (const auto& [t, delta] : end_probe("creep_bar")) {
+  for (const auto& [t, delta] : test::probe_rows("creep_bar", "end")) {
     if (t > 0.9 * t_f) break;
     const Real creep = 5e-3 * (1 - std::pow(1 - t / t_f, 2.0 / 7));
     EXPECT_NEAR(delta / 0.1 - 250e6 / 160e9, creep, 0.02 * creep + 1e-12) << "t " << t;
