@@ -219,6 +219,7 @@ StaticSolidSettings read_static_solid_settings(io::TableReader& t) {
   p.yield_overshoot = t.optional_quantity("yield_overshoot", io::dims::none, p.yield_overshoot);
   t.check(p.yield_overshoot > 0 && p.yield_overshoot < 1, "yield_overshoot",
           fmt::format("must be in (0, 1) (got {})", p.yield_overshoot));
+  s.large_deformation = t.optional<bool>("large_deformation", s.large_deformation);
   s.damage_increment = t.optional_quantity("damage_increment", io::dims::none, s.damage_increment);
   t.check(s.damage_increment > 0 && s.damage_increment <= 0.5, "damage_increment",
           fmt::format("must be in (0, 0.5] (got {})", s.damage_increment));
@@ -254,6 +255,12 @@ StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
       crack_body_.push_back(static_cast<int>(b));
       crack_source_.push_back(c.source);
     }
+  if (settings_.large_deformation && settings_.plasticity.method != PlasticityMethod::springs)
+    throw InputError(fmt::format("{}: key 'static_solid.large_deformation': needs plasticity = \"springs\" (the "
+                                 "seed's incremental method; the return mapping is small-strain)", spec.file));
+  if (settings_.large_deformation && !spec.coupling.empty())
+    throw InputError(fmt::format("{}: key 'static_solid.large_deformation': not with a coupling", spec.file));
+  incremental_ = incremental_ || settings_.large_deformation;
   for (const auto& p : plastic_) {
     incremental_ = incremental_ || p.has_value();
     damaging_ = damaging_ || (p && p->flow == InelasticFlow::creep && p->damage_rate > 0);
@@ -525,7 +532,8 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx, Real t) {
     extra = extra.size() == h.size() ? DenseVector(extra + h) : h;
   }
   require_finite_loads(ctx, extra);
-  if (std::any_of(plastic_.begin(), plastic_.end(), [](const auto& p) { return p.has_value(); })) {
+  if (settings_.large_deformation ||
+      std::any_of(plastic_.begin(), plastic_.end(), [](const auto& p) { return p.has_value(); })) {
     note_.clear();
     const long before = plastic_iterations_;
     advance_plastic(ctx, external, ctx.time, t, 0);

@@ -53,6 +53,7 @@ struct StaticSolidSettings {
   PlasticitySettings plasticity;    ///< keys plasticity, plastic_tolerance, ... (inelastic_solid.hpp)
   int increments = 10;              ///< load steps over end_time when simulation.time_step is not given
   Real damage_increment = 0.02;     ///< creep: the largest damage increment of a step (the automatic step)
+  bool large_deformation = false;   ///< springs: updated Lagrangian, the particles move by each step's increment
   io::SourceRef source;             ///< the section, for errors
 };
 
@@ -123,6 +124,10 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   /// The same by the seed's springs (inelastic_solid.hpp): the increment from t0 to t1 solved
   /// with each particle's moduli of the step, repeated until the yield set settles.
   bool advance_springs(scheme::Context<dim>& ctx, Real t0, Real t1, int depth);
+  /// Large deformation: the solid particles move by the step's increment du (the bonds kept);
+  /// NumericalError naming a particle whose neighbourhood the step inverts or collapses.
+  void move_particles(scheme::Context<dim>& ctx, const ParticleGradient<dim>& gradient, const std::vector<bool>& solid,
+                      std::span<const Vec<dim>> du);
   /// The particles `ruptured` (indices) at time t: marked (field::Ruptured), the system built
   /// again without them; the event "rupture" when the rest cannot carry the load (fracture.hpp).
   void break_bonds(scheme::Context<dim>& ctx, const std::vector<std::size_t>& ruptured, Real t);

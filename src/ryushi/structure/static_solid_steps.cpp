@@ -1,5 +1,6 @@
 // Solver "static_solid": its load steps (static_solid_scheme.hpp, "Load steps"): the load
 // histories' right-hand sides and the elastic-plastic equilibrium of a step (inelastic_solid.hpp).
+#include <Eigen/LU>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -178,10 +179,52 @@ typename StaticSolidScheme<dim>::StepSetup StaticSolidScheme<dim>::step_setup(sc
   s.radius = particle_radii<dim>(store, s.solid, re_, ctx.l0, spec_.file);
   s.gradient = std::make_unique<ParticleGradient<dim>>(reference_positions(ctx), bonds_, s.solid, re_, s.radius, symmetry_);
   const std::vector<Real> density = materials_.densities(store);
-  s.loads = build_solid_loads<dim>(spec_, store, s.material, density, ctx.l0);
-  s.by_history = loads_by_history<dim>(spec_, history_, store, s.material, density, ctx.l0);
+  {
+    // Large deformation: the boundaries select their particles, and take their normals, where
+    // the particles started (x - u): a load stays on the particles it acted on (a dead load).
+    auto& x = ctx.particles.template get<ryushi::field::Position>();
+    std::vector<Vec<dim>> current;
+    if (settings_.large_deformation && store.template has<ryushi::field::Displacement>()) {
+      current = x;
+      const auto& u = store.template get<ryushi::field::Displacement>();
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (s.solid[i]) x[i] -= u[i];
+    }
+    struct Restore {
+      std::vector<Vec<dim>>& x;
+      std::vector<Vec<dim>>& saved;
+      ~Restore() {
+        if (!saved.empty()) x.swap(saved);
+      }
+    } restore{x, current};
+    s.loads = build_solid_loads<dim>(spec_, store, s.material, density, ctx.l0);
+    s.by_history = loads_by_history<dim>(spec_, history_, store, s.material, density, ctx.l0);
+  }
   s.params = solver_params<dim>(spec_, settings_, solid_bodies(ctx));
   return s;
+}
+
+template <int dim>
+void StaticSolidScheme<dim>::move_particles(scheme::Context<dim>& ctx, const ParticleGradient<dim>& gradient,
+                                            const std::vector<bool>& solid, std::span<const Vec<dim>> du) {
+  // Each particle's local frame must survive the step: det(I + grad du) > 0 (an inverted
+  // neighbourhood), and not below 1/10 (a collapsed one), else the run stops naming it.
+  auto& store = ctx.particles;
+  auto& x = store.template get<ryushi::field::Position>();
+  for (std::size_t i = 0; i < solid.size(); ++i) {
+    if (!solid[i]) continue;
+    const Tensor<dim> f = Tensor<dim>::Identity() + gradient.of(static_cast<Index>(i), du);
+    const Real j = f.determinant();
+    if (!(j > 0.1))
+      throw NumericalError(fmt::format(
+          "static solid, large deformation: the neighbourhood of particle {} of body '{}' at {} {} in the load step "
+          "(det(I + grad du) = {:.3g}): the step is too large for the deformation there, or the material has "
+          "collapsed; take more increments", store.template get<ryushi::field::Id>()[i],
+          spec_.bodies[static_cast<std::size_t>(store.template get<ryushi::field::Body>()[i])].name,
+          neighbors::format_point<dim>(x[i]), j > 0 ? "collapsed" : "inverted", j));
+  }
+  for (std::size_t i = 0; i < solid.size(); ++i)
+    if (solid[i]) x[i] += du[i];
 }
 
 template <int dim>
@@ -570,6 +613,7 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
       // Commit: u, R, D grow by the increment; the stress, the state; the particles on the
       // yield surface now are the yielded ones of the next step.
       write_solution<dim>(store, sys, solved.solution, true);
+      if (settings_.large_deformation) move_particles(ctx, gradient, solid, std::span<const Vec<dim>>(du));
       for (std::size_t i = 0; i < n; ++i)
         if (plastic[i] && !viscous(i))
           yielded[i] = mises(stress[i]) >= (1 - ps.yield_overshoot) *
@@ -641,6 +685,10 @@ template void StaticSolidScheme<3>::split_loads_by_history(scheme::Context<3>&, 
 template bool StaticSolidScheme<2>::advance_plastic(scheme::Context<2>&, const DenseVector&, Real, Real, int);
 template bool StaticSolidScheme<3>::advance_plastic(scheme::Context<3>&, const DenseVector&, Real, Real, int);
 template bool StaticSolidScheme<2>::advance_springs(scheme::Context<2>&, Real, Real, int);
+template void StaticSolidScheme<2>::move_particles(scheme::Context<2>&, const ParticleGradient<2>&,
+                                                  const std::vector<bool>&, std::span<const Vec<2>>);
+template void StaticSolidScheme<3>::move_particles(scheme::Context<3>&, const ParticleGradient<3>&,
+                                                  const std::vector<bool>&, std::span<const Vec<3>>);
 template void StaticSolidScheme<2>::break_bonds(scheme::Context<2>&, const std::vector<std::size_t>&, Real);
 template void StaticSolidScheme<3>::break_bonds(scheme::Context<3>&, const std::vector<std::size_t>&, Real);
 template bool StaticSolidScheme<3>::advance_springs(scheme::Context<3>&, Real, Real, int);
