@@ -7,7 +7,8 @@
 //   creep flows too). The load step solves v = G(v), G below, by Newton-Krylov ([static_solid]
 //   plastic_solver = "newton", the default): GMRES on (I - G'(v)) dv = G(v) - v with G' by a
 //   difference of G (the return's consistent tangent, plane stress and the rate forms
-//   included, without assembling it), then a backtracking line search on |v - G(v)|. G itself
+//   included, without assembling it), then a backtracking line search on |v - G(v)| (where it
+//   finds no lower residual, the fixed point below goes on from there). G itself
 //   is one step of the fixed-point iteration of plastic_solver = "fixed_point": u_k -> strain
 //   (the quadratic-fit gradient) -> return -> the stress the rows carry in excess of the
 //   returned one is taken off as a load (its

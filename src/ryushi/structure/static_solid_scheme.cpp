@@ -540,7 +540,10 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx, Real t) {
     note_ = fmt::format("load step: {} iterations", plastic_iterations_ - before);
     stats_["plastic_iterations"] = static_cast<double>(plastic_iterations_);
     stats_["step_halvings"] = static_cast<double>(halvings_);
-    if (settings_.plasticity.solver == PlasticSolver::newton) stats_["krylov_iterations"] = static_cast<double>(krylov_iterations_);
+    if (settings_.plasticity.solver == PlasticSolver::newton) {
+      stats_["krylov_iterations"] = static_cast<double>(krylov_iterations_);
+      stats_["newton_fallbacks"] = static_cast<double>(newton_fallbacks_);
+    }
     return;
   }
   SolidSolveResult solved;

@@ -160,7 +160,8 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   bool incremental_ = false;
   bool damaging_ = false;  ///< a creep material with damage
   std::vector<std::pair<LoadHistory, DenseVector>> history_rhs_;  ///< derived in build()
-  long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0, ruptured_ = 0, krylov_iterations_ = 0;
+  long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0, ruptured_ = 0, krylov_iterations_ = 0,
+       newton_fallbacks_ = 0;
   bool loaded_ = false;  ///< springs: the fields hold a loaded state (after the first solve)
   std::string note_;
   std::optional<scheme::RunEvent> event_;

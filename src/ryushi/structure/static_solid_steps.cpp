@@ -389,7 +389,10 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
       ++plastic_iterations_;
       if (!lowered) break;
     }
-    return fail(iterations, correction);
+    // Newton stalled (a direction GMRES could not find to its tolerance, near a relaxed region):
+    // the fixed point below goes on from where it got, before the step is cut.
+    if (!finite) return fail(iterations, correction);
+    ++newton_fallbacks_;
   }
   Real correction = 0, omega = 1;
   std::vector<Real> history;
