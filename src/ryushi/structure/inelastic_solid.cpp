@@ -154,6 +154,20 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
 }
 
 template <int dim>
+std::vector<Tensor<dim>> excess_stress(const ParticleGradient<dim>& gradient, std::span<const Vec<dim>> u,
+                                       const std::vector<const ElasticConstants*>& rows,
+                                       const std::vector<const J2Material*>& plastic, const StressField<dim>& returned) {
+  std::vector<Tensor<dim>> rest(plastic.size(), Tensor<dim>::Zero());
+  for (std::size_t i = 0; i < plastic.size(); ++i) {
+    if (!plastic[i]) continue;
+    const Tensor<dim> strain = particle_strain<dim>(gradient, static_cast<Index>(i), u).template topLeftCorner<dim, dim>();
+    rest[i] = hooke_stress<dim>(strain, *rows[i]).template topLeftCorner<dim, dim>() -
+              returned[i].template topLeftCorner<dim, dim>();
+  }
+  return rest;
+}
+
+template <int dim>
 ElasticConstants secant_constants(const ElasticConstants& c, Real ratio) {
   if (ratio >= 1) return c;
   const Real bulk = c.young / (3 * (1 - 2 * c.poisson));
@@ -215,6 +229,12 @@ template ParticleReturn<2> return_at_particles<2>(const SolidSystem&, std::span<
 template ParticleReturn<3> return_at_particles<3>(const SolidSystem&, std::span<const Vec<3>>, const ParticleGradient<3>&,
                                                   const std::vector<const ElasticConstants*>&,
                                                   const std::vector<const J2Material*>&, const std::vector<J2State>&, Real);
+template std::vector<Tensor<2>> excess_stress<2>(const ParticleGradient<2>&, std::span<const Vec<2>>,
+                                                 const std::vector<const ElasticConstants*>&,
+                                                 const std::vector<const J2Material*>&, const StressField<2>&);
+template std::vector<Tensor<3>> excess_stress<3>(const ParticleGradient<3>&, std::span<const Vec<3>>,
+                                                 const std::vector<const ElasticConstants*>&,
+                                                 const std::vector<const J2Material*>&, const StressField<3>&);
 template ElasticConstants secant_constants<2>(const ElasticConstants&, Real);
 template ElasticConstants secant_constants<3>(const ElasticConstants&, Real);
 template ViscoplasticSpring viscoplastic_spring<2>(const ElasticConstants&, const J2Material&, const J2State&,

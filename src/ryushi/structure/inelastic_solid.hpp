@@ -103,6 +103,14 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
                                         const std::vector<const J2Material*>& plastic,
                                         const std::vector<J2State>& committed, Real time_step);
 
+/// The stress each inelastic particle's rows carry in excess of its returned stress: Hooke's
+/// stress of its strain with the rows' moduli `rows[i]`, less `returned[i]` (dim x dim; zero for
+/// the particles not in `plastic`). What stress_correction_rhs takes off.
+template <int dim>
+std::vector<Tensor<dim>> excess_stress(const ParticleGradient<dim>& gradient, std::span<const Vec<dim>> u,
+                                       const std::vector<const ElasticConstants*>& rows,
+                                       const std::vector<const J2Material*>& plastic, const StressField<dim>& returned);
+
 /// The constants of the secant stiffness of a returned particle: the shear modulus scaled by
 /// `ratio`, the bulk modulus kept (2D plane stress: the in-plane lambda of those).
 template <int dim>

@@ -10,19 +10,17 @@ namespace {
 
 Tensor3 deviator(const Tensor3& t) { return t - t.trace() / 3 * Tensor3::Identity(); }
 
-/// d alpha of a creep step: the root of g(x) = x - dt rate ((q_tr - 3 mu x) / s)^n on
-/// [0, q_tr / (3 mu)], s = sigma_ref (1 - w). g is increasing and concave, so Newton from x = 0
-/// approaches the root from below and never leaves the interval.
+/// d alpha of a creep step: the root of g(x) = x - dt creep_rate(q_tr - 3 mu x) on
+/// [0, q_tr / (3 mu)]. g is increasing and concave, so Newton from x = 0 approaches the root
+/// from below and never leaves the interval.
 Real creep_increment(const J2Material& m, Real q_trial, Real damage, Real dt) {
-  const Real s = m.reference_stress * std::max(1 - damage, 1e-12);
-  const Real c = dt * m.creep_rate, n = m.creep_exponent, k = 3 * m.mu;
-  const Real upper = q_trial / k;
+  const Real k = 3 * m.mu, upper = q_trial / k;
   Real x = 0;
   for (int it = 0; it < 100; ++it) {
     const Real q = std::max(q_trial - k * x, 0.0);
-    const Real g = x - c * std::pow(q / s, n);
-    const Real slope = 1 + c * n * k / s * std::pow(q / s, n - 1);
-    const Real next = std::min(x - g / slope, upper);
+    const Real rate = creep_rate(m, damage, q);
+    const Real slope = 1 + (q > 0 ? dt * m.creep_exponent * k * rate / q : 0);  // g'(x)
+    const Real next = std::min(x - (x - dt * rate) / slope, upper);
     if (std::abs(next - x) <= 1e-14 * std::max(upper, 1e-300)) return next;
     x = next;
   }

@@ -326,17 +326,10 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     const auto u = displacements_of<dim>(system_, at, n);
     const ParticleReturn<dim> ret = return_at_particles<dim>(system_, std::span<const Vec<dim>>(u), gradient, material,
                                                              plastic, at_step, t1 - t0);
-    std::vector<Tensor<dim>> rest(n, Tensor<dim>::Zero());
-    bool ok = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!plastic[i]) continue;
-      ok = ok && ret.stress[i].allFinite();
-      const Tensor<dim> strain = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(u))
-                                     .template topLeftCorner<dim, dim>();
-      rest[i] = hooke_stress<dim>(strain, *material[i]).template topLeftCorner<dim, dim>() -
-                ret.stress[i].template topLeftCorner<dim, dim>();
-    }
-    if (finite) *finite = ok;
+    const std::vector<Tensor<dim>> rest =
+        excess_stress<dim>(gradient, std::span<const Vec<dim>>(u), material, plastic, ret.stress);
+    if (finite)
+      *finite = std::all_of(ret.stress.begin(), ret.stress.end(), [](const Tensor3& t) { return t.allFinite(); });
     ++solves_;
     try {
       return DenseVector(solver_->solve(DenseVector(stress_correction_rhs<dim>(system_, gradient, rest) + elastic_loads)).solution);
@@ -411,19 +404,15 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     }
     // The rows' moduli (elastic, or each particle's secant), and the stress they carry in
     // excess of the returned one.
-    std::vector<Tensor<dim>> rest(n, Tensor<dim>::Zero());
     for (std::size_t i = 0; i < n; ++i) {
       if (!material[i]) continue;
       secant[i] = plastic[i] && use_secant
                       ? secant_constants<dim>(*material[i], std::max(ret.ratio[i], ps.yielded_stiffness))
                       : *material[i];
       secant_of[i] = &secant[i];
-      if (!plastic[i]) continue;
-      const Tensor<dim> strain = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(u))
-                                     .template topLeftCorner<dim, dim>();
-      rest[i] = hooke_stress<dim>(strain, secant[i]).template topLeftCorner<dim, dim>() -
-                ret.stress[i].template topLeftCorner<dim, dim>();
     }
+    const std::vector<Tensor<dim>> rest =
+        excess_stress<dim>(gradient, std::span<const Vec<dim>>(u), secant_of, plastic, ret.stress);
     DenseVector next;
     try {
       std::unique_ptr<SolidSolver<dim>> secant_solver;

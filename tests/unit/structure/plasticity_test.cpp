@@ -190,15 +190,7 @@ TEST(LoadHistory, ARampScalesAnElasticBody) {
 
 TEST(LoadHistory, BadHistoriesNameTheKey) {
   const std::string base = bar("return_mapping", 0.0, 1e-3);
-  const auto error_of = [](const std::string& text) {
-    try {
-      const auto spec = cases::parse_case(text, "bar.toml");
-      StaticSolidScheme<2> scheme(spec);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto error_of = [](const std::string& text) { return test::scheme_error(text); };
   const auto with = [&](const std::string& keys) {
     std::string t = base;
     t.replace(t.find("history = \"ramp\""), 16, keys);

@@ -11,6 +11,8 @@
 
 #include "ryushi/case/simulation.hpp"
 #include "ryushi/case/registry.hpp"
+#include "ryushi/core/error.hpp"
+#include "ryushi/structure/static_solid_scheme.hpp"
 
 namespace ryushi::structure::test {
 
@@ -25,6 +27,18 @@ inline io::RunSummary run_case(const std::string& text, const std::string& name)
   options.progress = false;
   options.log = &log;
   return sim->run(options).summary;
+}
+
+/// The InputError message of a 2D static-solid case TEXT when it is read and its scheme made
+/// (empty: none).
+inline std::string scheme_error(const std::string& text) {
+  try {
+    const auto spec = cases::parse_case(text, "bar.toml");
+    StaticSolidScheme<2> scheme(spec);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 /// The rows (time, first column) of probe `name` of the run NAME of run_case.

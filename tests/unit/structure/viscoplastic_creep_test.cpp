@@ -192,15 +192,7 @@ TEST(Creep, BarCreepsToRuptureAtTheAnalyticTime) {
 }
 
 TEST(InelasticMaterials, BadInputNamesTheKey) {
-  const auto error_of = [](const std::string& text) {
-    try {
-      const auto spec = cases::parse_case(text, "bar.toml");
-      StaticSolidScheme<2> scheme(spec);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto error_of = [](const std::string& text) { return test::scheme_error(text); };
   const auto with = [](std::string material, const std::string& from, const std::string& to) {
     material.replace(material.find(from), from.size(), to);
     return material;
