@@ -1,5 +1,6 @@
 #include "ryushi/structure/inelastic_solid.hpp"
 
+#include <Eigen/LU>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -127,7 +128,8 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
                                         const ParticleGradient<dim>& gradient,
                                         const std::vector<const ElasticConstants*>& elastic,
                                         const std::vector<const J2Material*>& plastic,
-                                        const std::vector<J2State>& committed, Real time_step) {
+                                        const std::vector<J2State>& committed, Real time_step,
+                                        std::span<const Tensor3> strain_offset) {
   const std::size_t n = elastic.size();
   ParticleReturn<dim> out;
   out.state = committed;
@@ -137,7 +139,8 @@ ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const 
   parallel_for(static_cast<Index>(sys.particle_of.size()), [&](Index k) {
     const Index i = sys.particle_of[static_cast<std::size_t>(k)];
     const auto ii = static_cast<std::size_t>(i);
-    const Tensor3 strain = particle_strain<dim>(gradient, i, u);
+    Tensor3 strain = particle_strain<dim>(gradient, i, u);
+    if (!strain_offset.empty()) strain += strain_offset[ii];
     if (!plastic[ii]) {
       out.stress[ii] = hooke_stress<dim>(Tensor<dim>(strain.template topLeftCorner<dim, dim>()), *elastic[ii]);
       return;
@@ -223,12 +226,28 @@ template void add_plastic_fields<2>(ParticleStore<2>&);
 template void add_plastic_fields<3>(ParticleStore<3>&);
 template Tensor3 particle_strain<2>(const ParticleGradient<2>&, Index, std::span<const Vec<2>>);
 template Tensor3 particle_strain<3>(const ParticleGradient<3>&, Index, std::span<const Vec<3>>);
+Tensor3 strain_offset(const ElasticConstants& c, const Tensor3& stress, const J2State& state) {
+  const Real bulk = c.young / (3 * (1 - 2 * c.poisson));
+  const Real p = stress.trace() / 3;
+  return state.plastic_strain + (stress - p * Tensor3::Identity()) / (2 * c.mu) + p / (3 * bulk) * Tensor3::Identity();
+}
+
+template <int dim>
+Tensor3 hughes_winget_rotation(const Tensor<dim>& g) {
+  Tensor3 w = Tensor3::Zero();
+  w.template topLeftCorner<dim, dim>() = 0.5 * (g - g.transpose());
+  const Tensor3 id = Tensor3::Identity();
+  return (id - 0.5 * w).inverse() * (id + 0.5 * w);
+}
+
+template Tensor3 hughes_winget_rotation<2>(const Tensor<2>&);
+template Tensor3 hughes_winget_rotation<3>(const Tensor<3>&);
 template ParticleReturn<2> return_at_particles<2>(const SolidSystem&, std::span<const Vec<2>>, const ParticleGradient<2>&,
                                                   const std::vector<const ElasticConstants*>&,
-                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&, Real);
+                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&, Real, std::span<const Tensor3>);
 template ParticleReturn<3> return_at_particles<3>(const SolidSystem&, std::span<const Vec<3>>, const ParticleGradient<3>&,
                                                   const std::vector<const ElasticConstants*>&,
-                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&, Real);
+                                                  const std::vector<const J2Material*>&, const std::vector<J2State>&, Real, std::span<const Tensor3>);
 template std::vector<Tensor<2>> excess_stress<2>(const ParticleGradient<2>&, std::span<const Vec<2>>,
                                                  const std::vector<const ElasticConstants*>&,
                                                  const std::vector<const J2Material*>&, const StressField<2>&);

@@ -95,13 +95,27 @@ struct ParticleReturn {
 };
 
 /// The return of each inelastic particle of `sys` from `committed` for the displacement u (per
-/// particle) at the end of a step of `time_step`; elastic particles get Hooke's stress of their strain.
+/// particle) at the end of a step of `time_step`; elastic particles get Hooke's stress of their
+/// strain. The strain is that of u plus `strain_offset[i]` where given (large deformation: u is
+/// the step's increment on the moved particles, the offset the strain the committed stress and
+/// plastic strain stand for, strain_offset()).
 template <int dim>
 ParticleReturn<dim> return_at_particles(const SolidSystem& sys, std::span<const Vec<dim>> u,
                                         const ParticleGradient<dim>& gradient,
                                         const std::vector<const ElasticConstants*>& elastic,
                                         const std::vector<const J2Material*>& plastic,
-                                        const std::vector<J2State>& committed, Real time_step);
+                                        const std::vector<J2State>& committed, Real time_step,
+                                        std::span<const Tensor3> strain_offset = {});
+
+/// The total strain a particle's committed stress and plastic strain stand for: eps_p +
+/// s / (2 mu) + tr(sigma) / (9 K) I (3 x 3). With it the return of a step's strain increment
+/// starts from the committed stress (the trial sigma + C : d eps).
+Tensor3 strain_offset(const ElasticConstants& c, const Tensor3& stress, const J2State& state);
+
+/// The Hughes-Winget rotation of a step whose displacement gradient is g: (I - W/2)^-1 (I + W/2)
+/// with W = (g - g^T)/2 (3 x 3; 2D: about z); it turns a stress with the material, Q s Q^T.
+template <int dim>
+Tensor3 hughes_winget_rotation(const Tensor<dim>& g);
 
 /// The stress each inelastic particle's rows carry in excess of its returned stress: Hooke's
 /// stress of its strain with the rows' moduli `rows[i]`, less `returned[i]` (dim x dim; zero for

@@ -255,9 +255,6 @@ StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
       crack_body_.push_back(static_cast<int>(b));
       crack_source_.push_back(c.source);
     }
-  if (settings_.large_deformation && settings_.plasticity.method != PlasticityMethod::springs)
-    throw InputError(fmt::format("{}: key 'static_solid.large_deformation': needs plasticity = \"springs\" (the "
-                                 "seed's incremental method; the return mapping is small-strain)", spec.file));
   if (settings_.large_deformation && !spec.coupling.empty())
     throw InputError(fmt::format("{}: key 'static_solid.large_deformation': not with a coupling", spec.file));
   incremental_ = incremental_ || settings_.large_deformation;

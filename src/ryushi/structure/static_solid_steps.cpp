@@ -1,6 +1,5 @@
 // Solver "static_solid": its load steps (static_solid_scheme.hpp, "Load steps"): the load
 // histories' right-hand sides and the elastic-plastic equilibrium of a step (inelastic_solid.hpp).
-#include <Eigen/LU>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -85,16 +84,6 @@ std::vector<std::pair<LoadHistory, SolidLoads<dim>>> loads_by_history(
   return out;
 }
 
-/// The right-hand side of `loads` in the layout of `sys` (surface = springs: tractions as forces).
-template <int dim>
-DenseVector rhs_of(const SolidSystem& sys, const SolidLoads<dim>& loads, SurfaceTreatment surface) {
-  std::vector<Vec<dim>> force = loads.body_force;
-  if (surface == SurfaceTreatment::springs)
-    for (std::size_t i = 0; i < force.size(); ++i) force[i] += loads.traction_force[i];
-  return load_rhs<dim>(sys, std::span<const Vec<dim>>(loads.fixed_value), std::span<const Vec<dim>>(loads.traction),
-                       std::span<const Vec<dim>>(force));
-}
-
 }  // namespace
 
 template <int dim>
@@ -123,7 +112,6 @@ void StaticSolidScheme<dim>::split_loads_by_history(scheme::Context<dim>& ctx,
   }
 }
 
-
 namespace {
 
 /// u of every particle from a system vector v (zero for the particles not in it).
@@ -144,24 +132,6 @@ Real max_displacement(const DenseVector& v) {
   for (Eigen::Index o = 0; o < v.size(); o += B::size)
     for (int a = 0; a < dim; ++a) m = std::max(m, std::abs(v[o + B::u(a)]));
   return m;
-}
-
-/// Writes u, R, D of the system vector v into the fields.
-template <int dim>
-void write_solution(ParticleStore<dim>& store, const SolidSystem& sys, const DenseVector& v, bool add) {
-  using B = SolidBlock<dim>;
-  auto& u = store.template get<ryushi::field::Displacement>();
-  auto& rot = store.template get<ryushi::field::Rotation>();
-  auto& div = store.template get<ryushi::field::Divergence>();
-  const Real keep = add ? 1 : 0;
-  for (std::size_t k = 0; k < sys.particle_of.size(); ++k) {
-    const auto i = static_cast<std::size_t>(sys.particle_of[k]);
-    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
-    for (int a = 0; a < dim; ++a) u[i][a] = keep * u[i][a] + v[o + B::u(a)];
-    if constexpr (dim == 2) rot[i] = keep * rot[i] + v[o + B::rotation(0)];
-    else for (int c = 0; c < 3; ++c) rot[i][c] = keep * rot[i][c] + v[o + B::rotation(c)];
-    div[i] = keep * div[i] + v[o + B::divergence];
-  }
 }
 
 }  // namespace
@@ -205,29 +175,6 @@ typename StaticSolidScheme<dim>::StepSetup StaticSolidScheme<dim>::step_setup(sc
 }
 
 template <int dim>
-void StaticSolidScheme<dim>::move_particles(scheme::Context<dim>& ctx, const ParticleGradient<dim>& gradient,
-                                            const std::vector<bool>& solid, std::span<const Vec<dim>> du) {
-  // Each particle's local frame must survive the step: det(I + grad du) > 0 (an inverted
-  // neighbourhood), and not below 1/10 (a collapsed one), else the run stops naming it.
-  auto& store = ctx.particles;
-  auto& x = store.template get<ryushi::field::Position>();
-  for (std::size_t i = 0; i < solid.size(); ++i) {
-    if (!solid[i]) continue;
-    const Tensor<dim> f = Tensor<dim>::Identity() + gradient.of(static_cast<Index>(i), du);
-    const Real j = f.determinant();
-    if (!(j > 0.1))
-      throw NumericalError(fmt::format(
-          "static solid, large deformation: the neighbourhood of particle {} of body '{}' at {} {} in the load step "
-          "(det(I + grad du) = {:.3g}): the step is too large for the deformation there, or the material has "
-          "collapsed; take more increments", store.template get<ryushi::field::Id>()[i],
-          spec_.bodies[static_cast<std::size_t>(store.template get<ryushi::field::Body>()[i])].name,
-          neighbors::format_point<dim>(x[i]), j > 0 ? "collapsed" : "inverted", j));
-  }
-  for (std::size_t i = 0; i < solid.size(); ++i)
-    if (solid[i]) x[i] += du[i];
-}
-
-template <int dim>
 bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const DenseVector& extra, Real t0, Real t1,
                                              int depth) {
   // Elastic-plastic bodies take no external (coupling) forces yet: refused, not ignored.
@@ -248,9 +195,54 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   const linsolve::SolverParams& params = setup.params;
   const std::size_t n = material.size();
   const std::vector<J2State> committed = read_plastic_state<dim>(store);
+  // Large deformation (updated Lagrangian): v is the step's increment on the moved particles,
+  // the rows are assembled there and solved for the loads' increment, each return starts from
+  // the committed stress (the strain it stands for, strain_offset) and its excess is that of
+  // the step's stress increment; at the end the stress turns with the material. Equilibrium is
+  // kept by increments, as the seed's springs keep it: a divergence of the whole committed
+  // stress against the compact rows would feed their difference back step by step.
+  const bool moving = settings_.large_deformation;
+  bool plane_stress_flow = false;
+  for (std::size_t i = 0; i < n; ++i) plane_stress_flow = plane_stress_flow || (plastic[i] && !material[i]->plane_strain);
+  if (moving && dim == 2 && plane_stress_flow)
+    throw InputError(fmt::format("{}: key 'static_solid.large_deformation': with plasticity = \"return_mapping\" "
+                                 "a 2D inelastic body must be in plane strain (plane = \"strain\")", spec_.file));
   // Creep flows at the damage of the step's middle (from the committed stress), a midpoint rule.
   std::vector<J2State> at_step = committed;
-  const StressField<dim> stress0 = damaging_ ? read_stress_fields<dim>(store) : StressField<dim>(n, Tensor3::Zero());
+  const StressField<dim> stress0 =
+      damaging_ || moving ? read_stress_fields<dim>(store) : StressField<dim>(n, Tensor3::Zero());
+  std::vector<Tensor3> offset;
+  std::unique_ptr<SolidSystem> moved_sys;
+  std::unique_ptr<SolidSolver<dim>> moved_solver;
+  if (moving) {
+    offset.assign(n, Tensor3::Zero());
+    for (std::size_t i = 0; i < n; ++i)
+      if (material[i]) offset[i] = strain_offset(*material[i], stress0[i], committed[i]);
+    moved_sys = std::make_unique<SolidSystem>(
+        assemble_solid_system<dim>(system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_)));
+    try {
+      moved_solver = std::make_unique<SolidSolver<dim>>(*moved_sys, params, settings_.eliminate);
+    } catch (const SolverError& e) {
+      throw with_reasons(e, settings_);
+    }
+  }
+  const SolidSystem& rows = moving ? *moved_sys : system_;
+  SolidSolver<dim>& rows_solver = moving ? *moved_solver : *solver_;
+  const std::span<const Tensor3> from(offset);
+  // The loads of the step beyond sys.rhs (which the solver adds): the histories' at t1; with
+  // large deformation their increment over the step (from the unloaded body at the first).
+  const auto step_loads = [&](const SolidSystem& sys) {
+    DenseVector rhs = -sys.rhs;
+    for (const auto& [h, part] : by_history)
+      rhs += (h.factor(t1) - (moving && loaded_ ? h.factor(t0) : 0)) * rhs_of<dim>(sys, part, settings_.surface);
+    return rhs;
+  };
+  // Large deformation: the excess of an inelastic particle is that of its stress increment.
+  const auto add_committed = [&](std::vector<Tensor<dim>>& rest) {
+    if (!moving) return;
+    for (std::size_t i = 0; i < n; ++i)
+      if (plastic[i]) rest[i] += stress0[i].template topLeftCorner<dim, dim>();
+  };
   if (damaging_) {
     for (std::size_t i = 0; i < n; ++i)
       if (plastic[i]) at_step[i].damage = damage_after(*plastic[i], committed[i].damage, mises(stress0[i]), (t1 - t0) / 2);
@@ -258,17 +250,26 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   const auto& u0 = store.template get<ryushi::field::Displacement>();
   const auto& r0 = store.template get<ryushi::field::Rotation>();
   const auto& d0 = store.template get<ryushi::field::Divergence>();
-  DenseVector v = pack_unknowns<dim>(system_.particle_of, std::span<const Vec<dim>>(u0.data(), u0.size()),
-                                     std::span<const typename ryushi::field::Rotation::template type<dim>>(r0.data(), r0.size()),
-                                     std::span<const Real>(d0.data(), d0.size()));
+  DenseVector v = moving ? DenseVector(DenseVector::Zero(rows.rhs.size()))
+                         : pack_unknowns<dim>(system_.particle_of, std::span<const Vec<dim>>(u0.data(), u0.size()),
+                                              std::span<const typename ryushi::field::Rotation::template type<dim>>(
+                                                  r0.data(), r0.size()),
+                                              std::span<const Real>(d0.data(), d0.size()));
   std::vector<ElasticConstants> secant(n);
   std::vector<const ElasticConstants*> secant_of(n, nullptr);
-  const DenseVector elastic_loads = history_loads(t1);
+  const DenseVector elastic_loads = moving ? step_loads(rows) : history_loads(t1);
   // Converged at v: the state and stress of the displacement kept.
   const auto commit = [&](const DenseVector& v) {
-    const auto uf = displacements_of<dim>(system_, v, n);
-    ParticleReturn<dim> fin = return_at_particles<dim>(system_, std::span<const Vec<dim>>(uf), gradient, material,
-                                                       plastic, at_step, t1 - t0);
+    const auto uf = displacements_of<dim>(rows, v, n);
+    ParticleReturn<dim> fin = return_at_particles<dim>(rows, std::span<const Vec<dim>>(uf), gradient, material,
+                                                       plastic, at_step, t1 - t0, from);
+    if (moving)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!material[i]) continue;
+        const Tensor3 q = hughes_winget_rotation<dim>(gradient.of(static_cast<Index>(i), std::span<const Vec<dim>>(uf)));
+        fin.stress[i] = q * fin.stress[i] * q.transpose();
+        fin.state[i].plastic_strain = q * fin.state[i].plastic_strain * q.transpose();
+      }
     // Creep damage grows with the step's stress, the larger of its start and end (a particle
     // whose own creep relaxes it within the step, at rupture, keeps the damage its stress
     // drove); a particle that reaches critical_damage has ruptured (fracture.hpp).
@@ -282,13 +283,15 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
         fin.stress[i].setZero();
       }
     }
-    write_solution<dim>(store, system_, v, false);
+    require_bounded_stress<dim>(spec_, store, fin.stress, material, t1);
+    write_solution<dim>(store, rows, v, moving);
     write_plastic_state<dim>(store, fin.state, fin.yielded);
     recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
     write_stress_fields<dim>(store, fin.stress, solid);
     stats_["yielded_particles"] = static_cast<double>(std::count(fin.yielded.begin(), fin.yielded.end(), std::uint8_t{1}));
     stats_["secant_switches"] = static_cast<double>(secant_switches_);
     loaded_ = true;
+    if (moving) move_particles(ctx, gradient, solid, std::span<const Vec<dim>>(uf));
     if (!ruptured.empty()) break_bonds(ctx, ruptured, t1);
     return !event_;
   };
@@ -323,16 +326,17 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   // G(v) - v by GMRES, G' by a difference of G, so the tangent is the return's consistent one
   // (plane stress and the rate forms included); a backtracking line search on |v - G(v)|.
   const auto fixed_point_map = [&](const DenseVector& at, bool* finite) {
-    const auto u = displacements_of<dim>(system_, at, n);
-    const ParticleReturn<dim> ret = return_at_particles<dim>(system_, std::span<const Vec<dim>>(u), gradient, material,
-                                                             plastic, at_step, t1 - t0);
-    const std::vector<Tensor<dim>> rest =
+    const auto u = displacements_of<dim>(rows, at, n);
+    const ParticleReturn<dim> ret = return_at_particles<dim>(rows, std::span<const Vec<dim>>(u), gradient, material,
+                                                             plastic, at_step, t1 - t0, from);
+    std::vector<Tensor<dim>> rest =
         excess_stress<dim>(gradient, std::span<const Vec<dim>>(u), material, plastic, ret.stress);
+    add_committed(rest);
     if (finite)
       *finite = std::all_of(ret.stress.begin(), ret.stress.end(), [](const Tensor3& t) { return t.allFinite(); });
     ++solves_;
     try {
-      return DenseVector(solver_->solve(DenseVector(stress_correction_rhs<dim>(system_, gradient, rest) + elastic_loads)).solution);
+      return DenseVector(rows_solver.solve(DenseVector(stress_correction_rhs<dim>(rows, gradient, rest) + elastic_loads)).solution);
     } catch (const SolverError& e) {
       // The rows of a body that cracks can get too ill-conditioned to solve to the tolerance:
       // then the step is cut (and, at the end of the halvings, it is the event's); before any
@@ -395,9 +399,9 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   SolidSystem secant_sys;
   for (int k = 0; k < ps.max_iterations; ++k) {
     iterations = k + 1;
-    const auto u = displacements_of<dim>(system_, v, n);
-    const ParticleReturn<dim> ret = return_at_particles<dim>(system_, std::span<const Vec<dim>>(u), gradient, material,
-                                                             plastic, at_step, t1 - t0);
+    const auto u = displacements_of<dim>(rows, v, n);
+    const ParticleReturn<dim> ret = return_at_particles<dim>(rows, std::span<const Vec<dim>>(u), gradient, material,
+                                                             plastic, at_step, t1 - t0, from);
     if (!std::all_of(ret.stress.begin(), ret.stress.end(), [](const Tensor3& t) { return t.allFinite(); })) {
       correction = std::numeric_limits<Real>::infinity();
       break;
@@ -411,8 +415,9 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
                       : *material[i];
       secant_of[i] = &secant[i];
     }
-    const std::vector<Tensor<dim>> rest =
+    std::vector<Tensor<dim>> rest =
         excess_stress<dim>(gradient, std::span<const Vec<dim>>(u), secant_of, plastic, ret.stress);
+    add_committed(rest);
     DenseVector next;
     try {
       std::unique_ptr<SolidSolver<dim>> secant_solver;
@@ -420,17 +425,12 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
         secant_sys = assemble_solid_system<dim>(system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_));
         secant_solver = std::make_unique<SolidSolver<dim>>(secant_sys, params, settings_.eliminate);
       }
-      const SolidSystem& sys = use_secant ? secant_sys : system_;
+      const SolidSystem& sys = use_secant ? secant_sys : rows;
       // The loads at t1 beyond sys.rhs: the elastic rows' are the histories' (history_loads);
       // secant rows scale the rows differently, so theirs are built for them.
       DenseVector rhs = stress_correction_rhs<dim>(sys, gradient, rest);
-      if (use_secant) {
-        rhs -= sys.rhs;
-        for (const auto& [h, part] : by_history) rhs += h.factor(t1) * rhs_of<dim>(sys, part, settings_.surface);
-      } else {
-        rhs += elastic_loads;
-      }
-      next = (use_secant ? *secant_solver : *solver_).solve(rhs).solution;
+      rhs += use_secant ? step_loads(sys) : elastic_loads;
+      next = (use_secant ? *secant_solver : rows_solver).solve(rhs).solution;
     } catch (const SolverError& e) {
       // The elastic rows are those of the first solve: their failure is the case's. Secant rows
       // of a nearly relaxed region can be too ill-conditioned to solve: the step is cut.
@@ -487,158 +487,6 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
 }
 
 template <int dim>
-bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0, Real t1, int depth) {
-  using B = SolidBlock<dim>;
-  auto& store = ctx.particles;
-  const PlasticitySettings& ps = settings_.plasticity;
-  StepSetup setup = step_setup(ctx);
-  const auto& material = setup.material;
-  const auto& solid = setup.solid;
-  const auto& plastic = setup.plastic;
-  const auto& radius = setup.radius;
-  const ParticleGradient<dim>& gradient = *setup.gradient;
-  const auto& loads = setup.loads;
-  const auto& by_history = setup.by_history;
-  const linsolve::SolverParams& params = setup.params;
-  const std::size_t n = material.size();
-  const Real dt = t1 - t0;
-  const StressField<dim> committed = read_stress_fields<dim>(store);
-  const std::vector<J2State> state0 = read_plastic_state<dim>(store);
-  const auto viscous = [&](std::size_t i) { return plastic[i] && plastic[i]->flow == InelasticFlow::viscoplastic; };
-  std::vector<std::uint8_t> yielded(n, 0);
-  if (store.template has<field::Yielded>()) {
-    const auto& y = store.template get<field::Yielded>();
-    yielded.assign(y.begin(), y.end());
-  }
-  // Viscoplastic particles flow where their committed stress is past sigma_off, in its direction.
-  std::vector<Tensor3> direction(n, Tensor3::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!viscous(i)) continue;
-    const Real q = mises(committed[i]);
-    if (q > 0) direction[i] = (committed[i] - committed[i].trace() / 3 * Tensor3::Identity()) / q;
-    yielded[i] = q > plastic[i]->yield_stress + plastic[i]->hardening * state0[i].equivalent_plastic_strain;
-  }
-  std::vector<ElasticConstants> tangent(n);
-  std::vector<const ElasticConstants*> tangent_of(n, nullptr);
-  std::vector<ViscoplasticSpring> spring(n);
-  std::vector<Index> switching;
-  for (int k = 0; k < ps.max_iterations; ++k) {
-    // The moduli of the step: a yielded particle's springs nearly give way (E_y, nu_y); a
-    // viscoplastic one's are in series with its viscoplastic spring, which carries an eigenstrain.
-    std::vector<Tensor<dim>> eigenstress(n, Tensor<dim>::Zero());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!material[i]) continue;
-      if (yielded[i] && viscous(i)) {
-        spring[i] = viscoplastic_spring<dim>(*material[i], *plastic[i], state0[i], committed[i], direction[i], dt);
-        tangent[i] = spring[i].moduli;
-        eigenstress[i] = spring[i].eigenstress.template topLeftCorner<dim, dim>();
-      } else if (yielded[i] && plastic[i]) {
-        tangent[i] = elastic_constants<dim>(ps.yielded_stiffness * material[i]->young, ps.yielded_poisson,
-                                            dim == 2 && material[i]->plane_strain);
-      } else {
-        tangent[i] = *material[i];
-      }
-      tangent_of[i] = &tangent[i];
-    }
-    const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, tangent_of, loads, radius, settings_);
-    const SolidSystem sys = assemble_solid_system<dim>(in);
-    DenseVector increment = stress_correction_rhs<dim>(sys, gradient, eigenstress) - sys.rhs;
-    // From the unloaded body at the first solve (a constant load is applied then).
-    for (const auto& [h, part] : by_history)
-      increment += (h.factor(t1) - (loaded_ ? h.factor(t0) : 0)) * rhs_of<dim>(sys, part, settings_.surface);
-    SolidSolveResult solved;
-    try {
-      SolidSolver<dim> solver(sys, params, settings_.eliminate);
-      solved = solver.solve(increment);
-    } catch (const SolverError& e) {
-      throw with_reasons(e, settings_);
-    }
-    ++plastic_iterations_;
-    ++solves_;
-    // The stress increment of each particle with its step's moduli, and the yield set it gives.
-    std::vector<Vec<dim>> du(n, Vec<dim>::Zero());
-    for (std::size_t b = 0; b < sys.particle_of.size(); ++b)
-      for (int a = 0; a < dim; ++a)
-        du[static_cast<std::size_t>(sys.particle_of[b])][a] = solved.solution[static_cast<Eigen::Index>(b) * B::size + B::u(a)];
-    StressField<dim> stress(n, Tensor3::Zero());
-    std::vector<J2State> state = state0;
-    std::vector<Index> unloading, overshooting, starting;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!material[i]) continue;
-      const Tensor3 de = particle_strain<dim>(gradient, static_cast<Index>(i), std::span<const Vec<dim>>(du));
-      const Tensor<dim> de_plane = de.template topLeftCorner<dim, dim>();
-      stress[i] = committed[i] + hooke_stress<dim>(de_plane, tangent[i]);
-      if (!plastic[i]) continue;
-      const Real q = mises(stress[i]), q0 = mises(committed[i]);
-      const Real yield = plastic[i]->yield_stress + plastic[i]->hardening * state0[i].equivalent_plastic_strain;
-      if (viscous(i)) {
-        if (!yielded[i]) {
-          if (q > yield) {  // flows in this step after all: in its trial direction
-            starting.push_back(static_cast<Index>(i));
-            direction[i] = (stress[i] - stress[i].trace() / 3 * Tensor3::Identity()) / q;
-          }
-          continue;
-        }
-        stress[i] -= spring[i].eigenstress;
-        const Real q1 = mises(stress[i]);
-        const Real d_alpha = spring[i].compliance * (q1 - spring[i].offset);
-        if (d_alpha < 0) {
-          unloading.push_back(static_cast<Index>(i));
-          continue;
-        }
-        const Tensor3 s1 = stress[i] - stress[i].trace() / 3 * Tensor3::Identity();
-        state[i].plastic_strain += 1.5 * spring[i].compliance * (s1 - spring[i].offset * direction[i]);
-        state[i].equivalent_plastic_strain += d_alpha;
-      } else if (yielded[i]) {
-        const Tensor3 dev = de - de.trace() / 3 * Tensor3::Identity();
-        state[i].equivalent_plastic_strain += std::sqrt(2.0 / 3.0 * dev.cwiseProduct(dev).sum());
-        if (q < q0) unloading.push_back(static_cast<Index>(i));
-      } else if (q > (1 + ps.yield_overshoot) * yield) {
-        overshooting.push_back(static_cast<Index>(i));
-      }
-    }
-    switching.clear();
-    for (const Index i : overshooting.empty() ? unloading : overshooting)
-      switching.push_back(store.template get<ryushi::field::Id>()[static_cast<std::size_t>(i)]);
-    if (!overshooting.empty()) break;  // the step crosses the yield surface too far: halve it
-    if (unloading.empty() && starting.empty()) {
-      // Commit: u, R, D grow by the increment; the stress, the state; the particles on the
-      // yield surface now are the yielded ones of the next step.
-      write_solution<dim>(store, sys, solved.solution, true);
-      if (settings_.large_deformation) move_particles(ctx, gradient, solid, std::span<const Vec<dim>>(du));
-      for (std::size_t i = 0; i < n; ++i)
-        if (plastic[i] && !viscous(i))
-          yielded[i] = mises(stress[i]) >= (1 - ps.yield_overshoot) *
-                                               (plastic[i]->yield_stress +
-                                                plastic[i]->hardening * state[i].equivalent_plastic_strain);
-      write_plastic_state<dim>(store, state, yielded);
-      recover_stress<dim>(store, reference_positions(ctx), bonds_, material, re_, radius, symmetry_);
-      write_stress_fields<dim>(store, stress, solid);
-      stats_["yielded_particles"] = static_cast<double>(std::count(yielded.begin(), yielded.end(), std::uint8_t{1}));
-      stats_["last_step_iterations"] = k + 1;
-      loaded_ = true;
-      return true;
-    }
-    for (const Index i : unloading) yielded[static_cast<std::size_t>(i)] = 0;  // elastic again
-    for (const Index i : starting) yielded[static_cast<std::size_t>(i)] = 1;
-  }
-  if (depth >= ps.step_halvings || t1 <= t0) {
-    std::string ids;
-    for (std::size_t k = 0; k < switching.size() && k < 10; ++k) ids += (k ? ", " : "") + std::to_string(switching[k]);
-    event_ = scheme::RunEvent{
-        "no_equilibrium",
-        fmt::format("the load step to t = {:.6g} s found no settled yield state after {} halvings: particles "
-                    "{}{} cross the yield surface by more than yield_overshoot or keep unloading", t1, depth, ids,
-                    switching.size() > 10 ? fmt::format(" and {} more", switching.size() - 10) : ""),
-        t0};
-    return false;
-  }
-  ++halvings_;
-  const Real tm = 0.5 * (t0 + t1);
-  return advance_springs(ctx, t0, tm, depth + 1) && advance_springs(ctx, tm, t1, depth + 1);
-}
-
-template <int dim>
 void StaticSolidScheme<dim>::break_bonds(scheme::Context<dim>& ctx, const std::vector<std::size_t>& ruptured, Real t) {
   auto& store = ctx.particles;
   auto& flag = store.template add<field::Ruptured>();
@@ -668,6 +516,64 @@ void StaticSolidScheme<dim>::break_bonds(scheme::Context<dim>& ctx, const std::v
       t};
 }
 
+namespace detail {
+
+// The right-hand side of `loads` in the layout of `sys` (surface = springs: tractions as forces).
+template <int dim>
+DenseVector rhs_of(const SolidSystem& sys, const SolidLoads<dim>& loads, SurfaceTreatment surface) {
+  std::vector<Vec<dim>> force = loads.body_force;
+  if (surface == SurfaceTreatment::springs)
+    for (std::size_t i = 0; i < force.size(); ++i) force[i] += loads.traction_force[i];
+  return load_rhs<dim>(sys, std::span<const Vec<dim>>(loads.fixed_value), std::span<const Vec<dim>>(loads.traction),
+                       std::span<const Vec<dim>>(force));
+}
+
+// Writes u, R, D of the system vector v into the fields.
+template <int dim>
+void write_solution(ParticleStore<dim>& store, const SolidSystem& sys, const DenseVector& v, bool add) {
+  using B = SolidBlock<dim>;
+  auto& u = store.template get<ryushi::field::Displacement>();
+  auto& rot = store.template get<ryushi::field::Rotation>();
+  auto& div = store.template get<ryushi::field::Divergence>();
+  const Real keep = add ? 1 : 0;
+  for (std::size_t k = 0; k < sys.particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(sys.particle_of[k]);
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * B::size;
+    for (int a = 0; a < dim; ++a) u[i][a] = keep * u[i][a] + v[o + B::u(a)];
+    if constexpr (dim == 2) rot[i] = keep * rot[i] + v[o + B::rotation(0)];
+    else for (int c = 0; c < 3; ++c) rot[i][c] = keep * rot[i][c] + v[o + B::rotation(c)];
+    div[i] = keep * div[i] + v[o + B::divergence];
+  }
+}
+
+template DenseVector rhs_of<2>(const SolidSystem&, const SolidLoads<2>&, SurfaceTreatment);
+template DenseVector rhs_of<3>(const SolidSystem&, const SolidLoads<3>&, SurfaceTreatment);
+template <int dim>
+void require_bounded_stress(const io::CaseSpec& spec, const ParticleStore<dim>& store, const StressField<dim>& stress,
+                            const std::vector<const ElasticConstants*>& material, Real t) {
+  for (std::size_t i = 0; i < material.size(); ++i) {
+    if (!material[i]) continue;
+    const Real q = mises(stress[i]);
+    if (q <= material[i]->young) continue;
+    throw NumericalError(fmt::format(
+        "static solid: the load step to t = {:.6g} s diverged: particle {} of body '{}' at {} has a von Mises stress "
+        "of {:.3g} Pa, above its Young's modulus {:.3g} Pa (an elastic strain above 1). A sharp re-entrant corner "
+        "can do this to the return mapping (validation/notched_column/README.md); the output up to the step before "
+        "is complete", t, store.template get<ryushi::field::Id>()[i],
+        spec.bodies[static_cast<std::size_t>(store.template get<ryushi::field::Body>()[i])].name,
+        neighbors::format_point<dim>(store.template get<ryushi::field::Position>()[i]), q, material[i]->young));
+  }
+}
+
+template void require_bounded_stress<2>(const io::CaseSpec&, const ParticleStore<2>&, const StressField<2>&,
+                                        const std::vector<const ElasticConstants*>&, Real);
+template void require_bounded_stress<3>(const io::CaseSpec&, const ParticleStore<3>&, const StressField<3>&,
+                                        const std::vector<const ElasticConstants*>&, Real);
+template void write_solution<2>(ParticleStore<2>&, const SolidSystem&, const DenseVector&, bool);
+template void write_solution<3>(ParticleStore<3>&, const SolidSystem&, const DenseVector&, bool);
+
+}  // namespace detail
+
 template Real StaticSolidScheme<2>::stable_time_step(const scheme::Context<2>&) const;
 template Real StaticSolidScheme<3>::stable_time_step(const scheme::Context<3>&) const;
 template DenseVector StaticSolidScheme<2>::history_loads(Real) const;
@@ -676,13 +582,7 @@ template void StaticSolidScheme<2>::split_loads_by_history(scheme::Context<2>&, 
 template void StaticSolidScheme<3>::split_loads_by_history(scheme::Context<3>&, const std::vector<const ElasticConstants*>&);
 template bool StaticSolidScheme<2>::advance_plastic(scheme::Context<2>&, const DenseVector&, Real, Real, int);
 template bool StaticSolidScheme<3>::advance_plastic(scheme::Context<3>&, const DenseVector&, Real, Real, int);
-template bool StaticSolidScheme<2>::advance_springs(scheme::Context<2>&, Real, Real, int);
-template void StaticSolidScheme<2>::move_particles(scheme::Context<2>&, const ParticleGradient<2>&,
-                                                  const std::vector<bool>&, std::span<const Vec<2>>);
-template void StaticSolidScheme<3>::move_particles(scheme::Context<3>&, const ParticleGradient<3>&,
-                                                  const std::vector<bool>&, std::span<const Vec<3>>);
 template void StaticSolidScheme<2>::break_bonds(scheme::Context<2>&, const std::vector<std::size_t>&, Real);
 template void StaticSolidScheme<3>::break_bonds(scheme::Context<3>&, const std::vector<std::size_t>&, Real);
-template bool StaticSolidScheme<3>::advance_springs(scheme::Context<3>&, Real, Real, int);
 
 }  // namespace ryushi::structure

@@ -1,5 +1,5 @@
-// Large deformation by the seed's springs on moving particles ([static_solid] large_deformation,
-// static_solid_scheme.hpp): a bar stretched by 30 % in 30 equal steps, each step's strain
+// Large deformation on moving particles ([static_solid] large_deformation, static_solid_scheme.hpp),
+// by the seed's springs and by the return mapping: a bar stretched by 30 % in 30 equal steps, each step's strain
 // increment taken on the configuration it starts from, gives the stress E sum_k dL / L_k (the
 // incremental, logarithmic-strain answer, 0.45 % above E ln 1.3; the small-strain answer is
 // 14 % above); a step that crushes a neighbourhood is an error naming the particle; the key's
@@ -74,19 +74,22 @@ region = {{ bodies = ["bar"] }}
 }
 
 TEST(LargeDeformation, AStretchedBarTakesEachStepOnItsCurrentLength) {
-  const auto summary = test::run_case(stretched_bar(0.3, 30), "large_stretch");
-  EXPECT_EQ(summary.status, "done");
-  const auto stress = test::probe_rows("large_stretch", "stress"), end = test::probe_rows("large_stretch", "end");
-  ASSERT_EQ(stress.size(), 31u);
-  Real incremental = 0;
-  for (int k = 0; k < 30; ++k) {
-    const Real sum = 200e9 * incremental;
-    EXPECT_NEAR(stress[static_cast<std::size_t>(k)].second, sum, 1e-9 * 200e9 * 0.3) << "step " << k;
-    incremental += 0.01 / (1 + 0.01 * k);
+  for (const std::string method : {"springs", "return_mapping"}) {
+    const std::string name = "large_stretch_" + method;
+    const auto summary = test::run_case(stretched_bar(0.3, 30, method), name);
+    EXPECT_EQ(summary.status, "done") << method;
+    const auto stress = test::probe_rows(name, "stress"), end = test::probe_rows(name, "end");
+    ASSERT_EQ(stress.size(), 31u) << method;
+    Real incremental = 0;
+    for (int k = 0; k < 30; ++k) {
+      const Real sum = 200e9 * incremental;
+      EXPECT_NEAR(stress[static_cast<std::size_t>(k)].second, sum, 1e-9 * 200e9 * 0.3) << method << " step " << k;
+      incremental += 0.01 / (1 + 0.01 * k);
+    }
+    EXPECT_NEAR(stress.back().second, 200e9 * incremental, 1e-9 * 200e9 * 0.3) << method;
+    EXPECT_NEAR(stress.back().second / (200e9 * std::log(1.3)), 1.00441, 1e-5) << method;
+    EXPECT_NEAR(end.back().second, 1.3, 1e-12) << method;  // the particles moved
   }
-  EXPECT_NEAR(stress.back().second, 200e9 * incremental, 1e-9 * 200e9 * 0.3);
-  EXPECT_NEAR(stress.back().second / (200e9 * std::log(1.3)), 1.00441, 1e-5);
-  EXPECT_NEAR(end.back().second, 1.3, 1e-12);  // the particles moved
 }
 
 TEST(LargeDeformation, ACrushedNeighbourhoodNamesTheParticle) {
@@ -97,13 +100,16 @@ TEST(LargeDeformation, ACrushedNeighbourhoodNamesTheParticle) {
     EXPECT_NE(std::string(e.what()).find("the neighbourhood of particle"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("collapsed"), std::string::npos) << e.what();
   }
+  // The return mapping moves plane-strain and 3D inelastic bodies only.
+  std::string text = stretched_bar(0.3, 2, "return_mapping");
+  text.replace(text.find("model = \"elastic\""), 17, "model = \"elastic_plastic\"\nyield_stress = 1e9");
   try {
-    const auto spec = cases::parse_case(stretched_bar(0.3, 30, "return_mapping"), "bar.toml");
-    StaticSolidScheme<2> scheme(spec);
+    test::run_case(text, "large_plane_stress");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'static_solid.large_deformation': needs plasticity = \"springs\""),
-              std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("key 'static_solid.large_deformation': with plasticity = \"return_mapping\""),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -9,12 +9,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "ryushi/case/registry.hpp"
 #include "ryushi/core/error.hpp"
 #include "ryushi/io/units.hpp"
 #include "ryushi/structure/j2_plasticity.hpp"
 #include "ryushi/structure/static_solid_scheme.hpp"
+#include "unit/structure/inelastic_materials.hpp"
 #include "unit/structure/run_case.hpp"
 
 namespace ryushi::structure {
@@ -142,20 +144,8 @@ region = {{ bodies = ["bar"], shape = {{ type = "rectangle", min = [0.099, -0.00
                      material, method, simulation, output);
 }
 
-const std::string viscoplastic_steel = R"(model = "viscoplastic"
-young = "200 GPa"
-yield_stress = "200 MPa"
-hardening = "20 GPa"
-viscosity = "1e9 Pa s")";
-
-const std::string creep_steel = R"(model = "creep"
-young = "160 GPa"
-reference_stress = "250 MPa"
-creep_rate = "1e-5 1/h"
-creep_exponent = 5
-damage_rate = "1e-3 1/h"
-damage_stress_exponent = 4
-damage_exponent = 6)";
+const std::string viscoplastic_steel(test::viscoplastic_steel);
+const std::string creep_steel(test::creep_steel);
 
 TEST(Viscoplastic, BarUnderAConstantLoadFollowsTheUniaxialSolution) {
   // references.md 4.1: delta(t) = L (sigma0/E + (sigma0 - sigma_Y)/H (1 - exp(-gamma H t))),
@@ -188,6 +178,63 @@ TEST(Creep, BarCreepsToRuptureAtTheAnalyticTime) {
     if (t > 0.9 * t_f) break;
     const Real creep = 5e-3 * (1 - std::pow(1 - t / t_f, 2.0 / 7));
     EXPECT_NEAR(delta / 0.1 - 250e6 / 160e9, creep, 0.02 * creep + 1e-12) << "t " << t;
+  }
+}
+
+TEST(Viscoplastic, SpringsSettleWhereTheStressVaries) {
+  // The notched column of validation/notched_column sheared by 0.3 mm in 3 steps, small strain:
+  // nine tenths of it flow from the first step, and neighbours that start and stop flowing
+  // used to keep each other switching until every halving was spent (no_equilibrium at the
+  // first step). Each particle now changes state at most once a step, so each step settles.
+  std::ifstream in(std::string(RYUSHI_SOURCE_DIR) + "/validation/notched_column/column.toml");
+  ASSERT_TRUE(in) << "validation/notched_column/column.toml";
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("large_deformation = true", "large_deformation = false");
+  replace("increments = 100", "increments = 3");
+  replace("end_time = 1.0", "end_time = 0.03");
+  replace("value = [0.008, 0.0]", "value = [0.0003, 0.0]");
+  replace("interval = 0.25", "interval = 0.01\npicture = false");
+  const auto summary = test::run_case(text, "vp_notch_springs");
+  EXPECT_EQ(summary.status, "done");
+  EXPECT_EQ(summary.statistics.at("step_halvings"), 0);
+  EXPECT_GT(summary.statistics.at("yielded_particles"), 400);
+}
+
+TEST(Viscoplastic, ADivergingStepIsAnErrorNamingTheParticle) {
+  // The column of validation/notched_column with a sharp V-notch (a 270 degree re-entrant tip)
+  // instead of its flat-bottomed one, sheared 0.48 mm in 60 steps, small strain: the return
+  // mapping diverges at the tips from about 0.43 mm on (validation/notched_column/README.md).
+  // The step whose stress passes E stops the run with an error naming a particle, instead of
+  // displacements of metres.
+  std::ifstream in(std::string(RYUSHI_SOURCE_DIR) + "/validation/notched_column/column.toml");
+  ASSERT_TRUE(in) << "validation/notched_column/column.toml";
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("[0.02, 0.016], [0.017, 0.019], [0.017, 0.021], [0.02, 0.024]", "[0.02, 0.016], [0.016, 0.02], [0.02, 0.024]");
+  replace("[0.0, 0.024], [0.003, 0.021], [0.003, 0.019], [0.0, 0.016]", "[0.0, 0.024], [0.004, 0.02], [0.0, 0.016]");
+  replace("edge = \"6\"", "edge = \"5\"");
+  replace("viscosity = \"1e7 Pa s\"", "viscosity = \"1e9 Pa s\"");
+  replace("large_deformation = true", "large_deformation = false");
+  replace("increments = 100", "increments = 60");
+  replace("end_time = 1.0", "end_time = 0.6");
+  replace("value = [0.008, 0.0]", "value = [0.00048, 0.0]");
+  replace("interval = 0.25", "interval = 0.1\npicture = false");
+  try {
+    test::run_case(text, "vp_sharp_notch");
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("diverged: particle"), std::string::npos) << what;
+    EXPECT_NE(what.find("above its Young's modulus"), std::string::npos) << what;
   }
 }
 
