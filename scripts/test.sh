@@ -27,8 +27,9 @@ if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan build and tests (unit, regression)"
   "$root/scripts/build.sh" asan
   # Without the five convergence studies that take 1-3 minutes each under the sanitizers (10 of
-  # the 30 CPU minutes): the same code runs in their smaller twins and in Release above.
-  slow='^(TwoMaterials\.(Series|Parallel).*3D|SurfaceRows\.(SmoothFieldConvergesAtSecondOrder|UniaxialTensionWithUndeclaredFreeFaces|CantileverConvergesAtSecondOrder))$'
+  # the 30 CPU minutes), whose code runs in their smaller twins, and the diverging notched column
+  # (60 load steps, 10 s in Release, over 10 min under the sanitizers): all run in Release above.
+  slow='^(TwoMaterials\.(Series|Parallel).*3D|SurfaceRows\.(SmoothFieldConvergesAtSecondOrder|UniaxialTensionWithUndeclaredFreeFaces|CantileverConvergesAtSecondOrder)|Viscoplastic\.ADivergingStepIsAnErrorNamingTheParticle)$'
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L "unit|regression" -E "$slow"
 fi
