@@ -16,6 +16,10 @@ struct ElasticConstants {
   Real lambda = 0;   ///< Pa, the value that enters the (plane) Navier equation (4)
 };
 
+/// K = E / (3 (1 - 2 nu)), the 3D bulk modulus (what plastic flow leaves unchanged).
+inline Real bulk_modulus(Real young, Real poisson) { return young / (3 * (1 - 2 * poisson)); }
+inline Real bulk_modulus(const ElasticConstants& c) { return bulk_modulus(c.young, c.poisson); }
+
 /// Constants for E, nu in `dim` dimensions (2D: plane strain or plane stress).
 template <int dim>
 ElasticConstants elastic_constants(Real young, Real poisson, bool plane_strain) {

@@ -173,7 +173,7 @@ std::vector<Tensor<dim>> excess_stress(const ParticleGradient<dim>& gradient, st
 template <int dim>
 ElasticConstants secant_constants(const ElasticConstants& c, Real ratio) {
   if (ratio >= 1) return c;
-  const Real bulk = c.young / (3 * (1 - 2 * c.poisson));
+  const Real bulk = bulk_modulus(c);
   const Real mu = ratio * c.mu;
   return elastic_constants<dim>(9 * bulk * mu / (3 * bulk + mu), (3 * bulk - 2 * mu) / (2 * (3 * bulk + mu)),
                                 c.plane_strain);
@@ -227,7 +227,7 @@ template void add_plastic_fields<3>(ParticleStore<3>&);
 template Tensor3 particle_strain<2>(const ParticleGradient<2>&, Index, std::span<const Vec<2>>);
 template Tensor3 particle_strain<3>(const ParticleGradient<3>&, Index, std::span<const Vec<3>>);
 Tensor3 strain_offset(const ElasticConstants& c, const Tensor3& stress, const J2State& state) {
-  const Real bulk = c.young / (3 * (1 - 2 * c.poisson));
+  const Real bulk = bulk_modulus(c);
   const Real p = stress.trace() / 3;
   return state.plastic_strain + (stress - p * Tensor3::Identity()) / (2 * c.mu) + p / (3 * bulk) * Tensor3::Identity();
 }

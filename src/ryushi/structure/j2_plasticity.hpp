@@ -19,6 +19,7 @@
 // 3 x 3 tensors throughout; plane strain has eps_zz = 0, plane stress the eps_zz that makes
 // sigma_zz = 0 (found by Newton on the scalar, j2_return_plane_stress).
 #include "ryushi/core/types.hpp"
+#include "ryushi/structure/elastic_constants.hpp"
 
 namespace ryushi::structure {
 
@@ -43,7 +44,7 @@ struct J2Material {
   static J2Material of(Real young, Real poisson, Real yield_stress, Real hardening) {
     J2Material m;
     m.mu = young / (2 * (1 + poisson));
-    m.bulk = young / (3 * (1 - 2 * poisson));
+    m.bulk = bulk_modulus(young, poisson);
     m.yield_stress = yield_stress;
     m.hardening = hardening;
     return m;

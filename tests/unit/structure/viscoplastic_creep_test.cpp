@@ -181,19 +181,27 @@ TEST(Creep, BarCreepsToRuptureAtTheAnalyticTime) {
   }
 }
 
+/// The text of a file (empty where it cannot be read).
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Replaces the one occurrence of `from` in `text` by `to` (a failure where there is none).
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
 TEST(Viscoplastic, SpringsSettleWhereTheStressVaries) {
   // The notched column of validation/notched_column sheared by 0.3 mm in 3 steps, small strain:
   // nine tenths of it flow from the first step, and neighbours that start and stop flowing
   // used to keep each other switching until every halving was spent (no_equilibrium at the
   // first step). Each particle now changes state at most once a step, so each step settles.
-  std::ifstream in(std::string(RYUSHI_SOURCE_DIR) + "/validation/notched_column/column.toml");
-  ASSERT_TRUE(in) << "validation/notched_column/column.toml";
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
+  std::string text = read_text(std::string(RYUSHI_SOURCE_DIR) + "/validation/notched_column/column.toml");
+  ASSERT_FALSE(text.empty()) << "validation/notched_column/column.toml";
+  const auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   replace("large_deformation = true", "large_deformation = false");
   replace("increments = 100", "increments = 3");
   replace("end_time = 1.0", "end_time = 0.03");
@@ -211,14 +219,9 @@ TEST(Viscoplastic, ADivergingStepIsAnErrorNamingTheParticle) {
   // mapping diverges at the tips from about 0.43 mm on (validation/notched_column/README.md).
   // The step whose stress passes E stops the run with an error naming a particle, instead of
   // displacements of metres.
-  std::ifstream in(std::string(RYUSHI_SOURCE_DIR) + "/validation/notched_column/column.toml");
-  ASSERT_TRUE(in) << "validation/notched_column/column.toml";
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
+  std::string text = read_text(std::string(RYUSHI_SOURCE_DIR) + "/validation/notched_column/column.toml");
+  ASSERT_FALSE(text.empty()) << "validation/notched_column/column.toml";
+  const auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   replace("[0.02, 0.016], [0.017, 0.019], [0.017, 0.021], [0.02, 0.024]", "[0.02, 0.016], [0.016, 0.02], [0.02, 0.024]");
   replace("[0.0, 0.024], [0.003, 0.021], [0.003, 0.019], [0.0, 0.016]", "[0.0, 0.024], [0.004, 0.02], [0.0, 0.016]");
   replace("edge = \"6\"", "edge = \"5\"");
