@@ -14,9 +14,9 @@
 //           max_iterations (SolverParams' amg_smoother, amg_coarsening, amg_interpolation_max,
 //           gmres_restart, max_iterations), tip (0/1: also print the mean tip deflection,
 //           u_y over the loaded face x = L, to stderr before the CSV line, as "tip_uy,<value>"),
-//           amg_preconditioner (auto, the solver's default: springs in 3D with traction rows
-//           and re < 3 |
-//           springs | operator: which matrix the AMG hierarchy is built from, solid_solve.hpp)
+//           amg_preconditioner (auto, the solver's default: the network in 3D with traction
+//           rows and re < 3 (springs if not eliminated) | springs | network | operator: which
+//           matrix the AMG hierarchy is built from, solid_solve.hpp)
 //   columns: dim,particles,unknowns,nnz,solver,eliminate,bonds_s,assembly_s,elimination_s,
 //            setup_s,solve_s,iterations,residual,total_s,cpu_s,peak_mib
 //   (total_s: wall time of assembly + elimination + setup + solve; cpu_s: CPU time of the same,
@@ -84,8 +84,9 @@ int run(long particles, const linsolve::SolverParams& params, bool eliminate, st
   const double cpu0 = cpu_seconds();
   const auto sys = structure::assemble_solid_system<dim>(in);
   const double system_assembly_s = since(t0);
-  const bool springs = structure::use_springs_preconditioner(dim, re, surface, preconditioner, params);
-  const auto r = structure::solve_solid_system<dim>(sys, params, eliminate, springs ? &in : nullptr);
+  const auto from = structure::resolve_amg_preconditioner(dim, re, surface, preconditioner, params, eliminate);
+  const auto r = structure::solve_solid_system<dim>(
+      sys, params, eliminate, from == structure::AmgPreconditioner::operator_matrix ? nullptr : &in, from);
   const double assembly_s = system_assembly_s + r.preconditioner_assembly_seconds;
   const double elimination_s = r.elimination_seconds + r.preconditioner_elimination_seconds;
   if (print_tip) {  // mean u_y over the loaded face (same particles as the load above)
@@ -146,6 +147,7 @@ int main(int argc, char** argv) {
     else if (key == "tip") print_tip = value == "1";
     else if (key == "amg_preconditioner" && value == "auto") preconditioner = structure::AmgPreconditioner::automatic;
     else if (key == "amg_preconditioner" && value == "springs") preconditioner = structure::AmgPreconditioner::springs;
+    else if (key == "amg_preconditioner" && value == "network") preconditioner = structure::AmgPreconditioner::network;
     else if (key == "amg_preconditioner" && value == "operator")
       preconditioner = structure::AmgPreconditioner::operator_matrix;
     else if (key == "threads") set_num_threads(std::stoi(value));

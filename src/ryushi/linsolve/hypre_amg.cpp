@@ -76,6 +76,32 @@ const KrylovFunctions pcg{HYPRE_ParCSRPCGCreate,     HYPRE_ParCSRPCGDestroy, HYP
                           HYPRE_ParCSRPCGSetMaxIter, HYPRE_ParCSRPCGSetPrecond, HYPRE_ParCSRPCGSetup,
                           HYPRE_ParCSRPCGSolve,      HYPRE_ParCSRPCGGetNumIterations};
 
+/// One BoomerAMG V-cycle per application, configured from params (see hypre_amg.hpp).
+HYPRE_Solver create_boomeramg(const SolverParams& params) {
+  HYPRE_Solver amg = nullptr;
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);  // one V-cycle per preconditioner application
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(amg, params.amg_coarsening == AmgCoarsening::pmis ? 8 : 10);  // PMIS / HMIS
+  HYPRE_BoomerAMGSetInterpType(amg, 6);  // extended+i
+  HYPRE_BoomerAMGSetPMaxElmts(amg, params.amg_interpolation_max);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, params.amg_strong_threshold);
+  if (params.amg_smoother == AmgSmoother::symmetric_gauss_seidel) {
+    HYPRE_BoomerAMGSetRelaxType(amg, 6);  // hybrid symmetric Gauss-Seidel
+  } else {  // forward sweep down, backward sweep up: the V-cycle stays symmetric
+    HYPRE_BoomerAMGSetRelaxType(amg, 6);  // (coarsest level)
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 3, 1);
+    HYPRE_BoomerAMGSetCycleRelaxType(amg, 4, 2);
+  }
+  HYPRE_BoomerAMGSetAggNumLevels(amg, params.amg_aggressive_levels);
+  if (params.block_size > 1) {
+    HYPRE_BoomerAMGSetNumFunctions(amg, params.block_size);
+    if (params.amg_nodal) HYPRE_BoomerAMGSetNodal(amg, 4);  // row-sum norm of the node block
+  }
+  return amg;
+}
+
 class HypreAmgSolver final : public LinearSolver {
  public:
   HypreAmgSolver(std::string name, const KrylovFunctions& krylov, SolverParams params, bool symmetric)
@@ -155,7 +181,7 @@ class HypreAmgSolver final : public LinearSolver {
       amg_matrix_ = hypre_detail::make_parcsr(P, params_.amg_drop_tolerance);
       b_ = hypre_detail::make_par_vector(n);
       x_ = hypre_detail::make_par_vector(n);
-      create_amg();
+      amg_ = create_boomeramg(params_);
       HYPRE_BoomerAMGSetup(amg_, amg_matrix_, b_, x_);
       operators_since_setup_ = 0;
       first_iterations_ = -1;
@@ -190,29 +216,6 @@ class HypreAmgSolver final : public LinearSolver {
     if (first_iterations_ >= 0 && last_iterations_ > std::max(1.5 * first_iterations_, first_iterations_ + 2.0))
       return false;
     return true;
-  }
-
-  void create_amg() {
-    HYPRE_BoomerAMGCreate(&amg_);
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per preconditioner application
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, params_.amg_coarsening == AmgCoarsening::pmis ? 8 : 10);  // PMIS / HMIS
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);  // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, params_.amg_interpolation_max);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, params_.amg_strong_threshold);
-    if (params_.amg_smoother == AmgSmoother::symmetric_gauss_seidel) {
-      HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
-    } else {  // forward sweep down, backward sweep up: the V-cycle stays symmetric
-      HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // (coarsest level)
-      HYPRE_BoomerAMGSetCycleRelaxType(amg_, 3, 1);
-      HYPRE_BoomerAMGSetCycleRelaxType(amg_, 4, 2);
-    }
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, params_.amg_aggressive_levels);
-    if (params_.block_size > 1) {
-      HYPRE_BoomerAMGSetNumFunctions(amg_, params_.block_size);
-      if (params_.amg_nodal) HYPRE_BoomerAMGSetNodal(amg_, 4);  // row-sum norm of the node block
-    }
   }
 
   void check_symmetric(const SparseMatrix& A) const {
@@ -279,6 +282,53 @@ std::unique_ptr<LinearSolver> make_cg_amg(const SolverParams& params) {
   return std::make_unique<HypreAmgSolver>("cg_amg", pcg, params, true);
 }
 
+struct AmgVCycle::Hierarchy {
+  HYPRE_ParCSRMatrix matrix = nullptr;
+  HYPRE_ParVector b = nullptr, x = nullptr;
+  HYPRE_Solver amg = nullptr;
+  ~Hierarchy() {
+    if (!HypreRuntime::alive()) return;
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (matrix) HYPRE_ParCSRMatrixDestroy(matrix);
+    if (b) HYPRE_ParVectorDestroy(b);
+    if (x) HYPRE_ParVectorDestroy(x);
+  }
+};
+
+AmgVCycle::AmgVCycle(const SparseMatrix& P, const SolverParams& params) : h_(std::make_unique<Hierarchy>()) {
+  HypreRuntime::ensure();
+  const Stopwatch t0;
+  check_params(params);
+  check_operator(P, params.system_name, "AMG V-cycle");
+  if (P.rows() % params.block_size != 0)
+    throw InputError(fmt::format("{}: AMG V-cycle: key 'block_size': {} unknowns are not whole blocks of {}",
+                                 params.system_name, P.rows(), params.block_size));
+  const auto n = static_cast<Index>(P.rows());
+  h_->matrix = hypre_detail::make_parcsr(P, params.amg_drop_tolerance);
+  h_->b = hypre_detail::make_par_vector(n);
+  h_->x = hypre_detail::make_par_vector(n);
+  h_->amg = create_boomeramg(params);
+  HYPRE_BoomerAMGSetup(h_->amg, h_->matrix, h_->b, h_->x);
+  if (const HYPRE_Int err = HYPRE_GetError(); err != 0) {
+    HYPRE_ClearAllErrors();
+    throw SolverError(fmt::format("{}: hypre failed to build the AMG V-cycle ({} unknowns, hypre error {}); the "
+                                  "matrix may be singular", params.system_name, n, err),
+                      SolverError::Cause::singular);
+  }
+  setup_seconds_ = t0.seconds();
+}
+
+AmgVCycle::~AmgVCycle() = default;
+
+void AmgVCycle::apply(const Vector& r, Vector& z) const {
+  hypre_detail::copy_to(r, h_->b);
+  HYPRE_ParVectorSetConstantValues(h_->x, 0.0);
+  HYPRE_BoomerAMGSolve(h_->amg, h_->matrix, h_->b, h_->x);
+  HYPRE_ClearAllErrors();  // one cycle "does not converge" by design
+  z.resize(r.size());
+  hypre_detail::copy_from(h_->x, z);
+}
+
 #else
 
 bool hypre_available() { return false; }
@@ -294,6 +344,11 @@ namespace {
 std::unique_ptr<LinearSolver> make_gmres_amg(const SolverParams& params) { not_built(params, "gmres_amg"); }
 std::unique_ptr<LinearSolver> make_bicgstab_amg(const SolverParams& params) { not_built(params, "bicgstab_amg"); }
 std::unique_ptr<LinearSolver> make_cg_amg(const SolverParams& params) { not_built(params, "cg_amg"); }
+
+struct AmgVCycle::Hierarchy {};
+AmgVCycle::AmgVCycle(const SparseMatrix&, const SolverParams& params) { not_built(params, "AMG V-cycle"); }
+AmgVCycle::~AmgVCycle() = default;
+void AmgVCycle::apply(const Vector&, Vector&) const {}
 
 #endif
 

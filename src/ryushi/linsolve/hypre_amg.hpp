@@ -32,6 +32,8 @@
 // whose V-cycle diverges on its own matrix and converges on the springs matrix of the same
 // lattice (structure/solid_solve.hpp, bench/solid_3d_amg.md); P must have A's size (SolverError
 // otherwise); cg_amg checks P's symmetry too.
+// AmgVCycle: the V-cycle alone, for a Krylov method iterating on an operator that is never
+// assembled (the 3D static solid's displacement-only operator, applied from its u-R-D rows).
 // Optional: built when CMake finds hypre (Debian libhypre-dev; RYUSHI_HAVE_HYPRE); otherwise
 // the factories throw InputError saying so.
 #include <memory>
@@ -46,5 +48,25 @@ bool hypre_available();
 std::unique_ptr<LinearSolver> make_gmres_amg(const SolverParams& params);
 std::unique_ptr<LinearSolver> make_bicgstab_amg(const SolverParams& params);
 std::unique_ptr<LinearSolver> make_cg_amg(const SolverParams& params);
+
+/// One BoomerAMG V-cycle on P (configured from params as above: block_size, strong threshold,
+/// drop tolerance, ...), as the preconditioner of a Krylov method of our own that multiplies
+/// with an operator given only by its action (matrix_free_gmres.hpp). The set-up is done in the
+/// constructor (SolverError if hypre fails; InputError without hypre); apply(r, z) sets
+/// z = B r for one cycle B from z = 0.
+class AmgVCycle {
+ public:
+  AmgVCycle(const SparseMatrix& P, const SolverParams& params);
+  ~AmgVCycle();
+  AmgVCycle(const AmgVCycle&) = delete;
+  AmgVCycle& operator=(const AmgVCycle&) = delete;
+  void apply(const Vector& r, Vector& z) const;
+  double setup_seconds() const { return setup_seconds_; }
+
+ private:
+  struct Hierarchy;
+  std::unique_ptr<Hierarchy> h_;
+  double setup_seconds_ = 0;
+};
 
 }  // namespace ryushi::linsolve

@@ -104,6 +104,13 @@ SparseMatrix assemble_row_blocks(Index blocks, int rows_per_block, Eigen::Index 
         }
         out.length.push_back(len);
       }
+      // Room for the chunk's rows at twice the first block's count: growing the buffers by
+      // copies cost a third of a 3D assembly (pages reserved and never touched cost nothing).
+      if (k == begin) {
+        const std::size_t room = 2 * out.column.size() * static_cast<std::size_t>(end - begin);
+        out.column.reserve(room);
+        out.value.reserve(room);
+      }
     }
   });
   chunks.resize(static_cast<std::size_t>(used));

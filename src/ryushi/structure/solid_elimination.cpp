@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "ryushi/core/error.hpp"
@@ -31,10 +32,26 @@ int u_index(int full) {
   return full / B::size * dim + full % B::size;
 }
 
+/// add(column, value) for each term of K's row (A's momentum row `row`, u-R-D numbering):
+/// A_uu's entries, and A_uRD's times the rows of G (a column may come more than once).
+template <int dim, class Add>
+void for_each_k_term(const SparseMatrix& A, const SparseMatrix& G, int row, Add&& add) {
+  using B = SolidBlock<dim>;
+  for (SparseMatrix::InnerIterator it(A, row); it; ++it) {
+    const int col = static_cast<int>(it.col());
+    if (col % B::size < dim) {
+      add(u_index<dim>(col), it.value());
+    } else {
+      for (SparseMatrix::InnerIterator jt(G, rd_index<dim>(col)); jt; ++jt)
+        add(static_cast<int>(jt.col()), it.value() * jt.value());
+    }
+  }
+}
+
 }  // namespace
 
 template <int dim>
-EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys) {
+EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys, bool form_matrix) {
   using B = SolidBlock<dim>;
   constexpr int nrd = B::size - dim;
   const SparseMatrix& A = sys.matrix;
@@ -82,23 +99,26 @@ EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys) {
           "R or D column)", rotation ? "rotation" : "divergence", row, particle, rotation ? "R_i" : "D_i"));
     }
 
+  if (!form_matrix) {
+    out.rhs.resize(nu);
+    parallel_for(blocks, [&](Index k) {
+      for (int a = 0; a < dim; ++a) {
+        const int row = k * B::size + a;
+        Real b = sys.rhs[row];
+        for (SparseMatrix::InnerIterator it(A, row); it; ++it)
+          if (it.col() % B::size >= dim) b -= it.value() * out.recovery_offset[rd_index<dim>(static_cast<int>(it.col()))];
+        out.rhs[static_cast<Eigen::Index>(k) * dim + a] = b;
+      }
+    });
+    return out;
+  }
+
   // K = A_uu + A_uRD G, straight into K's CSR arrays in two passes over its rows: the pattern
   // (each row's length), then the values (columns sorted, explicit zeros kept). A row of K
   // gathers about 26 rows of G in 2D; a dense accumulator per thread sums them. (No per-thread
   // buffers merged after: at 1e6 particles K has 1.6e8 entries, and a copy of them into freshly
   // faulted pages cost more than the whole product.)
-  const SparseMatrix& G = out.recovery;
-  auto for_each_term = [&](int row, auto&& add) {
-    for (SparseMatrix::InnerIterator it(A, row); it; ++it) {
-      const int col = static_cast<int>(it.col());
-      if (col % B::size < dim) {
-        add(u_index<dim>(col), it.value());
-      } else {
-        for (SparseMatrix::InnerIterator jt(G, rd_index<dim>(col)); jt; ++jt)
-          add(static_cast<int>(jt.col()), it.value() * jt.value());
-      }
-    }
-  };
+  auto for_each_term = [&](int row, auto&& add) { for_each_k_term<dim>(A, out.recovery, row, add); };
   std::vector<int> row_start(static_cast<std::size_t>(nu) + 1, 0);
   parallel_chunks(blocks, [&](Index begin, Index end, int) {
     std::vector<std::int64_t> mark(static_cast<std::size_t>(nu), -1);
@@ -165,9 +185,9 @@ template <int dim>
 DenseVector recover_full_solution(const EliminatedSolidSystem& e, const DenseVector& u) {
   using B = SolidBlock<dim>;
   constexpr int nrd = B::size - dim;
-  if (u.size() != e.matrix.rows())
+  if (u.size() != e.rhs.size())
     throw SolverError(fmt::format("static solid: back-substitution of R and D got {} displacements, the "
-                                  "eliminated system has {}", u.size(), e.matrix.rows()));
+                                  "eliminated system has {}", u.size(), e.rhs.size()));
   const auto blocks = static_cast<Index>(u.size() / dim);
   DenseVector v(static_cast<Eigen::Index>(blocks) * B::size);
   parallel_for(blocks, [&](Index k) {
@@ -183,8 +203,56 @@ DenseVector recover_full_solution(const EliminatedSolidSystem& e, const DenseVec
   return v;
 }
 
-template EliminatedSolidSystem eliminate_rotation_divergence<2>(const SolidSystem&);
-template EliminatedSolidSystem eliminate_rotation_divergence<3>(const SolidSystem&);
+template <int dim>
+DenseVector apply_eliminated(const SolidSystem& sys, const EliminatedSolidSystem& e, const DenseVector& u) {
+  using B = SolidBlock<dim>;
+  const SparseMatrix& A = sys.matrix;
+  const auto blocks = static_cast<Index>(u.size() / dim);
+  if (u.size() != e.rhs.size() || A.rows() != static_cast<Eigen::Index>(blocks) * B::size)
+    throw SolverError(fmt::format("static solid: the displacement-only operator got {} displacements for {} "
+                                  "u-R-D unknowns", u.size(), A.rows()));
+  // (R, D) = G u (no offset: the operator is linear), then the momentum rows of A on (u, R, D).
+  DenseVector rd(e.recovery.rows());
+  parallel_for(static_cast<Index>(e.recovery.rows()), [&](Index g) {
+    Real s = 0;
+    for (SparseMatrix::InnerIterator it(e.recovery, g); it; ++it) s += it.value() * u[it.col()];
+    rd[g] = s;
+  });
+  DenseVector out(u.size());
+  parallel_for(blocks, [&](Index k) {
+    for (int a = 0; a < dim; ++a) {
+      Real s = 0;
+      for (SparseMatrix::InnerIterator it(A, k * B::size + a); it; ++it) {
+        const int col = static_cast<int>(it.col());
+        s += it.value() * (col % B::size < dim ? u[u_index<dim>(col)] : rd[rd_index<dim>(col)]);
+      }
+      out[static_cast<Eigen::Index>(k) * dim + a] = s;
+    }
+  });
+  return out;
+}
+
+template <int dim>
+SparseMatrix eliminated_block(const SolidSystem& sys, const EliminatedSolidSystem& e, std::span<const Index> on) {
+  using B = SolidBlock<dim>;
+  const auto blocks = static_cast<std::size_t>(e.rhs.size() / dim);
+  std::vector<int> local(blocks, -1);
+  for (std::size_t q = 0; q < on.size(); ++q) local[static_cast<std::size_t>(on[q])] = static_cast<int>(q);
+  const auto m = static_cast<Index>(on.size());
+  return linsolve::assemble_row_blocks(m, dim, static_cast<Eigen::Index>(m) * dim, [&](Index q, linsolve::RowBlockSink& sink) {
+    for (int a = 0; a < dim; ++a)
+      for_each_k_term<dim>(sys.matrix, e.recovery, on[static_cast<std::size_t>(q)] * B::size + a, [&](int col, Real v) {
+        if (const int l = local[static_cast<std::size_t>(col / dim)]; l >= 0) sink.add(a, l * dim + col % dim, v);
+      });
+  });
+}
+
+template EliminatedSolidSystem eliminate_rotation_divergence<2>(const SolidSystem&, bool);
+template EliminatedSolidSystem eliminate_rotation_divergence<3>(const SolidSystem&, bool);
+template DenseVector apply_eliminated<2>(const SolidSystem&, const EliminatedSolidSystem&, const DenseVector&);
+template DenseVector apply_eliminated<3>(const SolidSystem&, const EliminatedSolidSystem&, const DenseVector&);
+template SparseMatrix eliminated_block<2>(const SolidSystem&, const EliminatedSolidSystem&, std::span<const Index>);
+template SparseMatrix eliminated_block<3>(const SolidSystem&, const EliminatedSolidSystem&, std::span<const Index>);
 template DenseVector recover_full_solution<2>(const EliminatedSolidSystem&, const DenseVector&);
 template DenseVector recover_full_solution<3>(const EliminatedSolidSystem&, const DenseVector&);
 

@@ -12,6 +12,8 @@
 // the Navier equation (4), mu lap u + (lambda + mu) grad div u = -f, in the MPS operators of
 // (10), (11); it is exactly equivalent: the u of K u = b is the u of the full system, and the
 // back-substitution rebuilds R and D from it.
+#include <span>
+
 #include "ryushi/structure/solid_system.hpp"
 
 namespace ryushi::structure {
@@ -26,8 +28,21 @@ struct EliminatedSolidSystem {
 /// Eliminate R and D. Throws ryushi::Error naming the row and particle if an R or D row is
 /// not of the form above: its own diagonal missing or zero, or a non-zero on another R or D
 /// column. Parallel over particles (result independent of the thread count).
+/// form_matrix = false: G, g and the right-hand side only (matrix left empty), for a solver
+/// that applies K from A and G (apply_eliminated) instead of holding it: K has about 1.3 times
+/// A's non-zeros in 3D, and forming it is a sparse product.
 template <int dim>
-EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys);
+EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys, bool form_matrix = true);
+
+/// K u without K: (R, D) = G u, then the momentum rows of sys.matrix on (u, R, D). e from
+/// eliminate_rotation_divergence(sys, ...). Parallel over particles.
+template <int dim>
+DenseVector apply_eliminated(const SolidSystem& sys, const EliminatedSolidSystem& e, const DenseVector& u);
+
+/// The block of K on the blocks `on` (its rows and columns of those blocks, in their order:
+/// on.size()*dim square), from A's rows and G without K. e from eliminate_rotation_divergence.
+template <int dim>
+SparseMatrix eliminated_block(const SolidSystem& sys, const EliminatedSolidSystem& e, std::span<const Index> on);
 
 /// The full u-R-D vector (the layout of SolidBlock<dim>) from the displacements u of the
 /// eliminated system: u copied, (R, D) = G u + g.

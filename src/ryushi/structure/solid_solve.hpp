@@ -10,18 +10,22 @@
 // SolidBlock<dim>::size otherwise), so systems AMG coarsens the components of a particle
 // together. Throws SolverError (linsolve::require_converged) if the solve did not converge.
 //
-// AMG preconditioner from the springs system. With surface = traction the traction rows make
-// the symmetric part of the 3D matrix K indefinite, and BoomerAMG's V-cycle on K diverges at
-// small re (bench/solid_3d_amg.md). The springs system of the same
-// input (surface = springs: the seed's row (11) at every particle; same unknowns, same
-// prescribed rows, eliminated the same way) is M-matrix-like, and its V-cycle preconditions K
-// well: GMRES iterates on the traction K (solution and residual are K's), the hierarchy is
-// built from K_springs (linsolve::LinearSolver::set_operator(A, P)). Passing the input of sys
-// as `springs_from` does this: the springs system is assembled and eliminated here, and its
-// un-eliminated matrix and recovery freed before the solve (K_springs itself lives until the
-// solve ends: one more matrix of K's size, about +1/3 of the peak memory of an AMG solve).
+// AMG preconditioner from another matrix. With surface = traction the traction rows make the
+// symmetric part of the 3D matrix K indefinite, and BoomerAMG's V-cycle on K diverges at small
+// re (bench/solid_3d_amg.md). GMRES then iterates on the traction K (solution and residual are
+// K's) with the hierarchy built from a matrix it converges on
+// (linsolve::LinearSolver::set_operator(A, P)): the springs system of the same input
+// (surface = springs: the seed's row (11) at every particle; same unknowns and prescribed rows,
+// eliminated the same way; one more matrix of K's size) or the spring network on the bonds
+// (spring_network.hpp: a fifth of K's non-zeros, symmetric positive definite). Passing the
+// input of sys as `preconditioner_from` does this; the springs system's un-eliminated matrix and
+// recovery are freed before the solve. With the network and gmres_amg, K is not formed at all
+// and the traction rows get a preconditioner block of their own (SolidSolver below).
 #include <memory>
+#include <vector>
 
+#include "ryushi/linsolve/hypre_amg.hpp"
+#include "ryushi/linsolve/incomplete_lu.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
 #include "ryushi/structure/solid_elimination.hpp"
 #include "ryushi/structure/solid_system.hpp"
@@ -39,22 +43,30 @@ struct SolidSolveResult {
   double preconditioner_assembly_seconds = 0;
   double preconditioner_elimination_seconds = 0;
   Eigen::Index preconditioner_nonzeros = 0;
+  /// The network's preconditioner with gmres_amg: the non-zeros of K's traction-row block.
+  Eigen::Index surface_nonzeros = 0;
 };
 
 /// Which matrix an AMG backend builds its hierarchy from ([static_solid] amg_preconditioner).
-///   automatic  springs in 3D with surface = traction and re < 3 l0, the operator otherwise;
+///   automatic  in 3D with surface = traction: network (eliminated system), or springs (u-R-D
+///              system, re < 3 l0); the operator otherwise;
 ///   springs    the springs system of the same input (whenever surface = traction);
+///   network    the spring network on the bonds (spring_network.hpp; eliminated system only);
 ///   operator_matrix  the matrix solved.
-/// Automatic draws the line where the operator's own hierarchy starts to converge, and
-/// converges faster than the springs' one: 3D from re = 3 l0 on, 2D always
-/// (bench/solid_3d_amg.md has the iteration counts).
-enum class AmgPreconditioner { automatic, springs, operator_matrix };
+/// 2D: the operator's own hierarchy converges fastest (28 GMRES iterations, 4.0 s at 1e5
+/// particles, against the network's 149 and 7.7 s). 3D: the operator's V-cycle diverges below
+/// re = 3 l0; the network's is the cheapest: on the cantilever of 11,564 particles, with the
+/// traction-row block below, 105 iterations and 2.7 s at re = 2.1 (springs: 210 and 29 s), 120
+/// and 5.7 s at re = 3.0 (operator: 115 and 15.2 s, twice the memory); bench/README.md.
+enum class AmgPreconditioner { automatic, springs, network, operator_matrix };
 
-/// Whether the springs system should precondition: the backend accepts a preconditioner matrix
-/// (the *_amg ones), the system has traction rows (surface = traction; a springs system is its
-/// own springs system) and the choice is springs, or automatic in 3D with re_over_l0 < 3.
-bool use_springs_preconditioner(int dim, Real re_over_l0, SurfaceTreatment surface, AmgPreconditioner choice,
-                                const linsolve::SolverParams& params);
+/// The matrix the hierarchy of sys is built from, `choice` resolved: operator_matrix where the
+/// backend takes no preconditioner matrix (not *_amg), the system has no traction rows, or
+/// automatic picks the operator (above); else springs or network. network for a system that is
+/// not eliminated is a SolverError.
+AmgPreconditioner resolve_amg_preconditioner(int dim, Real re_over_l0, SurfaceTreatment surface,
+                                             AmgPreconditioner choice, const linsolve::SolverParams& params,
+                                             bool eliminate);
 
 /// The set-up solve of one system, for as many right-hand sides as its loads take: the
 /// elimination, the springs preconditioner and the factorisation (or AMG hierarchy) are done
@@ -63,11 +75,12 @@ bool use_springs_preconditioner(int dim, Real re_over_l0, SurfaceTreatment surfa
 template <int dim>
 class SolidSolver {
  public:
-  /// `springs_from`: the input sys was assembled from, when the AMG hierarchy is to be built
-  /// from its springs system (the backend must accept a preconditioner matrix, SolverError
-  /// otherwise).
+  /// `preconditioner_from`: the input sys was assembled from, when the AMG hierarchy is to be
+  /// built from its springs system or spring network (`preconditioner`: springs or network;
+  /// the backend must accept a preconditioner matrix, SolverError otherwise).
   SolidSolver(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate,
-              const SolidSystemInput<dim>* springs_from = nullptr);
+              const SolidSystemInput<dim>* preconditioner_from = nullptr,
+              AmgPreconditioner preconditioner = AmgPreconditioner::springs);
   /// Solve for the right-hand side sys.rhs + extra (the layout of sys.rhs; only the u rows of
   /// extra may be non-zero: external_load_rhs; empty = none). SolverError if it does not converge.
   SolidSolveResult solve(const DenseVector& extra = {});
@@ -79,13 +92,27 @@ class SolidSolver {
   std::unique_ptr<linsolve::LinearSolver> solver_;
   EliminatedSolidSystem eliminated_;
   SparseMatrix preconditioner_;
+  /// The network with gmres_amg: K is applied from sys's rows and G (apply_eliminated), never
+  /// formed, and GMRES (matrix_free_gmres.hpp) is right-preconditioned by precondition():
+  /// the V-cycle on the network plus an incomplete LU of K's block on the particles with
+  /// traction rows (surface_, surface_lu_) on their residual. The V-cycle alone takes 189
+  /// iterations on the 3D cantilever of 11,564 particles, the sum 105, flat in N; the
+  /// multiplicative pairing V-S-V takes 45 for 2 V-cycles and 3 products of K each, no faster,
+  /// and stalls where the V-cycle is weaker (2D; a network of fewer bonds): bench/README.md.
+  bool factored_ = false;
+  std::unique_ptr<linsolve::AmgVCycle> v_cycle_;
+  std::vector<Index> surface_;  ///< blocks with traction rows
+  std::unique_ptr<linsolve::IncompleteLU> surface_lu_;
+  DenseVector apply(const DenseVector& u) const;  ///< K u (apply_eliminated)
+  DenseVector precondition(const DenseVector& r) const;
   SolidSolveResult setup_;   ///< the set-up's times and sizes
   DenseVector last_;         ///< the last solution of the system solved (warm start)
 };
 
-/// One solve of sys (SolidSolver(sys, params, eliminate, springs_from).solve()).
+/// One solve of sys (SolidSolver(sys, params, eliminate, preconditioner_from, preconditioner).solve()).
 template <int dim>
 SolidSolveResult solve_solid_system(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate,
-                                    const SolidSystemInput<dim>* springs_from = nullptr);
+                                    const SolidSystemInput<dim>* preconditioner_from = nullptr,
+                                    AmgPreconditioner preconditioner = AmgPreconditioner::springs);
 
 }  // namespace ryushi::structure

@@ -144,6 +144,15 @@ linsolve::SolverParams solver_params(const io::CaseSpec& spec, const StaticSolid
     params.amg_strong_threshold = 0.4;
     params.amg_smoother = linsolve::AmgSmoother::forward_backward_gauss_seidel;
   }
+  // 3D eliminated system (the spring network's hierarchy by default): strength threshold 0.25,
+  // PMIS with one level of aggressive coarsening: with the V-cycle alone the same iterations
+  // (185 against 180), a V-cycle 1.8x cheaper, 2e5 particles solved in 73 s against 110 s
+  // (bench/README.md).
+  if (settings.eliminate && dim == 3) {
+    params.amg_strong_threshold = 0.25;
+    params.amg_aggressive_levels = 1;
+    params.amg_coarsening = linsolve::AmgCoarsening::pmis;
+  }
   std::string names;
   for (const int b : bodies) names += (names.empty() ? "'" : ", '") + spec.bodies[static_cast<std::size_t>(b)].name + "'";
   params.system_name = "static solid " + names;
@@ -180,6 +189,7 @@ const io::EnumNames<SurfaceTreatment>& surface_treatment_names() {
 const io::EnumNames<AmgPreconditioner>& amg_preconditioner_names() {
   static const io::EnumNames<AmgPreconditioner> names = {{"auto", AmgPreconditioner::automatic},
                                                          {"springs", AmgPreconditioner::springs},
+                                                         {"network", AmgPreconditioner::network},
                                                          {"operator", AmgPreconditioner::operator_matrix}};
   return names;
 }
@@ -279,6 +289,15 @@ std::span<const Vec<dim>> StaticSolidScheme<dim>::reference_positions(const sche
 }
 
 template <int dim>
+std::unique_ptr<SolidSolver<dim>> StaticSolidScheme<dim>::make_solver(const SolidSystem& sys,
+                                                                      const SolidSystemInput<dim>& in,
+                                                                      const linsolve::SolverParams& params) const {
+  const bool own_matrix = hierarchy_from_ == AmgPreconditioner::operator_matrix;
+  return std::make_unique<SolidSolver<dim>>(sys, params, settings_.eliminate, own_matrix ? nullptr : &in,
+                                            hierarchy_from_);
+}
+
+template <int dim>
 std::set<int> StaticSolidScheme<dim>::solid_bodies(const scheme::Context<dim>& ctx) const {
   std::set<int> bodies = materials_.bodies_present(ctx.particles);
   if (bodies.empty())
@@ -301,10 +320,16 @@ void StaticSolidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
         spec_.file, params.type));
   // An unknown backend, or one this build lacks, is an InputError here.
   const bool takes_preconditioner = linsolve::make_linear_solver(params)->accepts_preconditioner_matrix();
-  if (settings_.amg_preconditioner == AmgPreconditioner::springs && settings_.surface == SurfaceTreatment::traction &&
-      !takes_preconditioner)
-    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"springs\" needs an AMG linear_solver "
-                                 "(gmres_amg, bicgstab_amg), got '{}'", spec_.file, params.type));
+  const auto amg_choice = settings_.amg_preconditioner;
+  const bool other_matrix = amg_choice == AmgPreconditioner::springs || amg_choice == AmgPreconditioner::network;
+  if (other_matrix && settings_.surface == SurfaceTreatment::traction && !takes_preconditioner)
+    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"{}\" needs an AMG linear_solver "
+                                 "(gmres_amg, bicgstab_amg), got '{}'", spec_.file,
+                                 io::name_of(amg_preconditioner_names(), amg_choice), params.type));
+  if (amg_choice == AmgPreconditioner::network && !settings_.eliminate)
+    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"network\" is built for the "
+                                 "eliminated system; set static_solid.eliminate = true or choose \"springs\"",
+                                 spec_.file));
   store.template add<ryushi::field::Displacement>();
   store.template add<ryushi::field::Rotation>();
   store.template add<ryushi::field::Divergence>();
@@ -428,12 +453,11 @@ void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   // from the springs system of the same bodies where the traction rows would make the V-cycle
   // diverge (3D, re < 3 l0).
   const linsolve::SolverParams params = solver_params<dim>(spec_, settings_, bodies);
-  const bool springs_preconditioner =
-      use_springs_preconditioner(dim, re_ / ctx.l0, in.surface, settings_.amg_preconditioner, params);
+  hierarchy_from_ = resolve_amg_preconditioner(dim, re_ / ctx.l0, in.surface, settings_.amg_preconditioner, params,
+                                               settings_.eliminate);
   solver_.reset();
   try {
-    solver_ = std::make_unique<SolidSolver<dim>>(system_, params, settings_.eliminate,
-                                                 springs_preconditioner ? &in : nullptr);
+    solver_ = make_solver(system_, in, params);
   } catch (const SolverError& e) {
     throw with_reasons(e, settings_);
   }

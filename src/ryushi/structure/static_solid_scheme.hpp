@@ -141,6 +141,9 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   /// The positions the bonds and system were built at: field::ReferencePosition where
   /// something moves the solid's particles (a two-way coupling keeps it), else the positions.
   std::span<const Vec<dim>> reference_positions(const scheme::Context<dim>& ctx) const;
+  /// A solver of sys, assembled from in, its AMG hierarchy from hierarchy_from_ (solid_solve.hpp).
+  std::unique_ptr<SolidSolver<dim>> make_solver(const SolidSystem& sys, const SolidSystemInput<dim>& in,
+                                                const linsolve::SolverParams& params) const;
 
   io::CaseSpec spec_;
   StaticSolidSettings settings_;
@@ -150,6 +153,7 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::vector<SymmetryPlane> symmetry_;
   SolidSystem system_;                ///< assembled once; its particle_of follows the particles
   std::unique_ptr<SolidSolver<dim>> solver_;  ///< set up once (factorisation, hierarchy)
+  AmgPreconditioner hierarchy_from_ = AmgPreconditioner::operator_matrix;  ///< resolved in build()
   bool follows_reorder_ = false;      ///< its Context::on_reorder listener is registered
   long solves_ = 0;
   double solve_seconds_ = 0;

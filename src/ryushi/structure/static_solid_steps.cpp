@@ -218,10 +218,10 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     offset.assign(n, Tensor3::Zero());
     for (std::size_t i = 0; i < n; ++i)
       if (material[i]) offset[i] = strain_offset(*material[i], stress0[i], committed[i]);
-    moved_sys = std::make_unique<SolidSystem>(
-        assemble_solid_system<dim>(system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_)));
+    const SolidSystemInput<dim> moved_in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_);
+    moved_sys = std::make_unique<SolidSystem>(assemble_solid_system<dim>(moved_in));
     try {
-      moved_solver = std::make_unique<SolidSolver<dim>>(*moved_sys, params, settings_.eliminate);
+      moved_solver = make_solver(*moved_sys, moved_in, params);
     } catch (const SolverError& e) {
       throw with_reasons(e, settings_);
     }
@@ -422,8 +422,9 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     try {
       std::unique_ptr<SolidSolver<dim>> secant_solver;
       if (use_secant) {
-        secant_sys = assemble_solid_system<dim>(system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_));
-        secant_solver = std::make_unique<SolidSolver<dim>>(secant_sys, params, settings_.eliminate);
+        const SolidSystemInput<dim> secant_in = system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_);
+        secant_sys = assemble_solid_system<dim>(secant_in);
+        secant_solver = make_solver(secant_sys, secant_in, params);
       }
       const SolidSystem& sys = use_secant ? secant_sys : rows;
       // The loads at t1 beyond sys.rhs: the elastic rows' are the histories' (history_loads);

@@ -1,5 +1,5 @@
-// Elimination of R and D (solid_elimination.hpp): K and its right-hand side against the dense
-// Schur complement, the eliminated solve against the full u-R-D solve (2D and 3D), the
+// Elimination of R and D (solid_elimination.hpp): K, its right-hand side, its product and a
+// block of it without K (apply_eliminated, eliminated_block) against the dense Schur complement, the eliminated solve against the full u-R-D solve (2D and 3D), the
 // back-substituted R and D against their own rows, and the rejection of rows not of the form
 // R_i - sum_j c_ij . u_j = g.
 #include <gtest/gtest.h>
@@ -64,6 +64,24 @@ void expect_schur_complement(const SolidSystem& sys) {
   const Eigen::MatrixXd K(e.matrix);
   EXPECT_LE((K - K_ref).cwiseAbs().maxCoeff(), 1e-13 * K_ref.cwiseAbs().maxCoeff());
   EXPECT_LE((e.rhs - b_ref).cwiseAbs().maxCoeff(), 1e-13 * b_ref.cwiseAbs().maxCoeff());
+  // K applied without K (apply_eliminated, from A and G alone) is K's product.
+  const auto rows_only = eliminate_rotation_divergence<dim>(sys, /*form_matrix=*/false);
+  EXPECT_EQ(rows_only.matrix.nonZeros(), 0);
+  EXPECT_EQ(rows_only.rhs, e.rhs);
+  const DenseVector v = DenseVector::Random(blocks * dim);
+  const DenseVector Kv = K_ref * v;
+  EXPECT_LE((apply_eliminated<dim>(sys, rows_only, v) - Kv).cwiseAbs().maxCoeff(), 1e-13 * Kv.cwiseAbs().maxCoeff());
+  // K's block on a subset of the particles (every third, and the last), from A and G alone.
+  std::vector<Index> some;
+  for (Index k = 0; k < static_cast<Index>(blocks); k += 3) some.push_back(k);
+  if (some.back() != blocks - 1) some.push_back(static_cast<Index>(blocks - 1));
+  std::vector<Eigen::Index> rows;
+  for (const Index k : some)
+    for (int a = 0; a < dim; ++a) rows.push_back(static_cast<Eigen::Index>(k) * dim + a);
+  const Eigen::MatrixXd S_ref = K_ref(rows, rows);
+  const Eigen::MatrixXd S(eliminated_block<dim>(sys, rows_only, some));
+  ASSERT_EQ(S.rows(), S_ref.rows());
+  EXPECT_LE((S - S_ref).cwiseAbs().maxCoeff(), 1e-13 * S_ref.cwiseAbs().maxCoeff());
   // The stored pattern is the structural one of A_uu + A_uRD A_RDu from the stored entries of A
   // (A_RDRD is the identity; explicit zeros and exact cancellations are kept).
   Eigen::MatrixXd stored = Eigen::MatrixXd::Zero(A.rows(), A.cols());

@@ -1,7 +1,10 @@
-// The AMG hierarchy built from the springs system (solid_solve.hpp): the 3D cantilever with
-// traction rows, on which BoomerAMG on its own matrix makes no progress, converges with it to
-// the direct solver's answer; [static_solid] amg_preconditioner is read and checked.
+// The AMG hierarchy built from the springs system or the spring network (solid_solve.hpp,
+// spring_network.hpp): the 3D cantilever with traction rows, on which BoomerAMG on its own
+// matrix makes no progress, converges with either to the direct solver's answer;
+// [static_solid] amg_preconditioner is read and checked.
 #include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "ryushi/linsolve/hypre_amg.hpp"
 #include "ryushi/structure/elastic_constants.hpp"
 #include "ryushi/structure/solid_solve.hpp"
+#include "ryushi/structure/spring_network.hpp"
 
 namespace ryushi::structure {
 namespace {
@@ -78,10 +82,11 @@ class SpringsPreconditioner : public ::testing::Test {
 };
 
 template <int dim>
-void expect_direct_answer(int d, Real re) {
+void expect_direct_answer(int d, Real re, AmgPreconditioner from = AmgPreconditioner::springs,
+                          const std::string& solver = "gmres_amg") {
   const Cantilever<dim> beam(d, re, SurfaceTreatment::traction);
   const auto lu = solve_solid_system<dim>(beam.sys, params_for("sparse_lu", dim), true);
-  const auto amg = solve_solid_system<dim>(beam.sys, params_for("gmres_amg", dim, 1e-11), true, &beam.in);
+  const auto amg = solve_solid_system<dim>(beam.sys, params_for(solver, dim, 1e-11), true, &beam.in, from);
   EXPECT_TRUE(amg.report.converged) << amg.report.residual;
   EXPECT_GT(amg.preconditioner_nonzeros, 0);
   EXPECT_EQ(amg.unknowns, lu.unknowns);
@@ -95,6 +100,55 @@ TEST_F(SpringsPreconditioner, Traction3dCantileverGivesTheDirectAnswer) {
 }
 
 TEST_F(SpringsPreconditioner, Traction2dCantileverGivesTheDirectAnswer) { expect_direct_answer<2>(12, 2.1); }
+
+TEST_F(SpringsPreconditioner, NetworkGivesTheDirectAnswer) {
+  expect_direct_answer<3>(4, 2.1, AmgPreconditioner::network);
+  expect_direct_answer<3>(5, 2.5, AmgPreconditioner::network);
+  expect_direct_answer<2>(12, 2.1, AmgPreconditioner::network);
+  // gmres_amg applies K from the rows (a GMRES of ours); bicgstab_amg is hypre's, on K formed.
+  expect_direct_answer<3>(4, 2.1, AmgPreconditioner::network, "bicgstab_amg");
+}
+
+TEST(SpringNetwork, IsSymmetricWithUnitPrescribedRowsAndTranslationsInTheKernelOfFreeRows) {
+  const Cantilever<3> beam(3, 2.1, SurfaceTreatment::traction);
+  const SparseMatrix P = spring_network_matrix<3>(beam.in, beam.sys, 0.25);
+  ASSERT_EQ(P.rows(), static_cast<Eigen::Index>(beam.sys.particle_of.size()) * 3);
+  const SparseMatrix Pt = P.transpose();
+  EXPECT_LE((P - Pt).norm(), 1e-14 * P.norm());
+  // A rigid translation: zero force on every free row whose partners are all free; a unit
+  // row on every prescribed component; positive definite blocks on the diagonal.
+  linsolve::Vector shift(P.rows());
+  for (Eigen::Index r = 0; r < P.rows(); ++r) shift[r] = r % 3 == 1 ? 1.0 : 0.0;
+  const linsolve::Vector f = P * shift;
+  int free_rows = 0;
+  for (std::size_t k = 0; k < beam.sys.particle_of.size(); ++k) {
+    const auto i = static_cast<std::size_t>(beam.sys.particle_of[k]);
+    const auto row = static_cast<Eigen::Index>(k) * 3 + 1;
+    if (beam.sys.prescribed[k]) {
+      EXPECT_EQ(P.coeff(row, row), 1.0);
+      EXPECT_EQ(P.row(row).nonZeros(), 1);
+      continue;
+    }
+    EXPECT_GT(P.coeff(row, row), 0);
+    if (beam.x[i][0] >= 3) {  // beyond re of the clamp
+      EXPECT_NEAR(f[row], 0.0, 1e-12 * P.coeff(row, row)) << "particle " << i;
+      ++free_rows;
+    }
+  }
+  EXPECT_GT(free_rows, 0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig{Eigen::MatrixXd(P)};
+  EXPECT_GT(eig.eigenvalues().minCoeff(), 0);  // the clamp holds the body: definite
+}
+
+TEST_F(SpringsPreconditioner, NetworkNeedsTheEliminatedSystem) {
+  const Cantilever<3> beam(3, 2.1, SurfaceTreatment::traction);
+  try {
+    solve_solid_system<3>(beam.sys, params_for("gmres_amg", 3), false, &beam.in, AmgPreconditioner::network);
+    FAIL() << "no error";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("static solid 'cantilever'"), std::string::npos) << e.what();
+  }
+}
 
 TEST_F(SpringsPreconditioner, OperatorHierarchyMakesNoProgressIn3d) {
   // Why the springs system is needed (bench/solid_3d_amg.md): on the traction K itself the
@@ -123,26 +177,33 @@ TEST_F(SpringsPreconditioner, UnEliminatedSystemAlsoTakesIt) {
   EXPECT_LE((amg.solution - lu.solution).norm(), 1e-8 * lu.solution.norm()) << amg.report.iterations;
 }
 
-TEST(SpringsPreconditionerChoice, AutomaticIsSpringsIn3dWithTractionRowsBelow3l0AndAnAmgSolver) {
+TEST(SpringsPreconditionerChoice, AutomaticIsTheNetworkIn3dWithTractionRowsBelow3l0AndAnAmgSolver) {
   const auto t = SurfaceTreatment::traction, s = SurfaceTreatment::springs;
-  const auto a = AmgPreconditioner::automatic, sp = AmgPreconditioner::springs, op = AmgPreconditioner::operator_matrix;
+  const auto a = AmgPreconditioner::automatic, sp = AmgPreconditioner::springs, op = AmgPreconditioner::operator_matrix,
+             net = AmgPreconditioner::network;
   const auto amg = params_for("gmres_amg", 3), lu = params_for("sparse_lu", 3);
-  const bool hypre = linsolve::hypre_available();
-  if (hypre) {
-    EXPECT_TRUE(use_springs_preconditioner(3, 2.1, t, a, amg));
-    EXPECT_TRUE(use_springs_preconditioner(2, 2.1, t, sp, amg));
-    EXPECT_TRUE(use_springs_preconditioner(3, 2.1, t, sp, params_for("bicgstab_amg", 3)));
+  auto from = [](int dim, Real re, SurfaceTreatment surface, AmgPreconditioner choice,
+                 const linsolve::SolverParams& p, bool eliminate = true) {
+    return resolve_amg_preconditioner(dim, re, surface, choice, p, eliminate);
+  };
+  if (linsolve::hypre_available()) {
+    EXPECT_EQ(from(3, 2.1, t, a, amg), net);
+    EXPECT_EQ(from(3, 2.1, t, a, amg, false), sp);  // the u-R-D system: its springs system
+    EXPECT_EQ(from(2, 2.1, t, sp, amg), sp);
+    EXPECT_EQ(from(2, 2.1, t, net, amg), net);
+    EXPECT_EQ(from(3, 2.1, t, sp, params_for("bicgstab_amg", 3)), sp);
+    EXPECT_EQ(from(3, 3.0, t, sp, amg), sp);
+    EXPECT_THROW(from(3, 2.1, t, net, amg, false), SolverError);
+    EXPECT_EQ(from(3, 3.0, t, a, amg), net);  // cheaper than the operator's, which converges
   }
-  EXPECT_FALSE(use_springs_preconditioner(2, 2.1, t, a, amg));
-  EXPECT_FALSE(use_springs_preconditioner(3, 3.0, t, a, amg));  // the operator's V-cycle converges
-  if (hypre) {
-    EXPECT_TRUE(use_springs_preconditioner(3, 3.0, t, sp, amg));
-  }
-  EXPECT_FALSE(use_springs_preconditioner(3, 2.1, t, op, amg));
-  EXPECT_FALSE(use_springs_preconditioner(3, 2.1, s, a, amg));   // already the springs system
-  EXPECT_FALSE(use_springs_preconditioner(3, 2.1, s, sp, amg));
-  EXPECT_FALSE(use_springs_preconditioner(3, 2.1, t, a, lu));    // no preconditioner to build
-  EXPECT_FALSE(use_springs_preconditioner(3, 2.1, t, sp, lu));
+  EXPECT_EQ(from(2, 2.1, t, a, amg), op);
+  EXPECT_EQ(from(3, 3.0, t, a, amg, false), op);  // the operator's V-cycle converges
+  EXPECT_EQ(from(3, 2.1, t, op, amg), op);
+  EXPECT_EQ(from(3, 2.1, s, a, amg), op);   // already the springs system
+  EXPECT_EQ(from(3, 2.1, s, sp, amg), op);
+  EXPECT_EQ(from(3, 2.1, t, a, lu), op);    // no preconditioner to build
+  EXPECT_EQ(from(3, 2.1, t, sp, lu), op);
+  EXPECT_EQ(from(3, 2.1, t, net, lu), op);
 }
 
 TEST(SpringsPreconditionerChoice, SolverWithoutItIsAnErrorNamingTheSystem) {
@@ -199,7 +260,7 @@ TEST(SpringsPreconditionerKey, IsReadWithAutoAsDefault) {
     return cases::parse_case(text, "a.toml", {}).settings<StaticSolidSettings>("static_solid").amg_preconditioner;
   };
   EXPECT_EQ(choice(block_case("")), AmgPreconditioner::automatic);
-  for (const std::string v : {"auto", "springs", "operator"})
+  for (const std::string v : {"auto", "springs", "network", "operator"})
     EXPECT_EQ(io::name_of(amg_preconditioner_names(), choice(block_case("amg_preconditioner = \"" + v + "\""))), v);
 }
 
@@ -216,27 +277,45 @@ TEST(SpringsPreconditionerKey, BadValueNamesFileAndKey) {
   }
 }
 
-TEST(SpringsPreconditionerKey, SpringsWithADirectSolverIsAnInputError) {
-  try {
-    run_case(block_case("linear_solver = \"sparse_lu\"\namg_preconditioner = \"springs\""), "springs_lu");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("springs_lu.toml"), std::string::npos) << what;
-    EXPECT_NE(what.find("static_solid.amg_preconditioner"), std::string::npos) << what;
+TEST(SpringsPreconditionerKey, SpringsOrNetworkWithADirectSolverIsAnInputError) {
+  for (const std::string v : {"springs", "network"}) {
+    try {
+      run_case(block_case("linear_solver = \"sparse_lu\"\namg_preconditioner = \"" + v + "\""), v + "_lu");
+      FAIL() << v << ": no error";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(v + "_lu.toml"), std::string::npos) << what;
+      EXPECT_NE(what.find("static_solid.amg_preconditioner"), std::string::npos) << what;
+    }
   }
 }
 
-TEST_F(SpringsPreconditioner, Case3dWithGmresAmgUsesTheSpringsHierarchyByDefault) {
+TEST(SpringsPreconditionerKey, NetworkWithoutEliminationIsAnInputError) {
+  try {
+    run_case(block_case("linear_solver = \"gmres_amg\"\neliminate = false\namg_preconditioner = \"network\""),
+             "network_full");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("network_full.toml"), std::string::npos) << what;
+    EXPECT_NE(what.find("eliminate"), std::string::npos) << what;
+  }
+}
+
+TEST_F(SpringsPreconditioner, Case3dWithGmresAmgUsesTheNetworkHierarchyByDefault) {
   const std::string solver = "linear_solver = \"gmres_amg\"\neliminate = true\ntolerance = 1e-10\n";
   const auto automatic = run_case(block_case(solver), "pc_auto");
   EXPECT_LT(automatic.statistics.at("residual"), 1e-10);
   EXPECT_GT(automatic.statistics.at("preconditioner_non_zeros"), 0);
+  // The network's: a fifth or less of the springs system's non-zeros (as many as the operator's).
+  const auto springs = run_case(block_case(solver + "amg_preconditioner = \"springs\""), "pc_springs");
+  EXPECT_LT(springs.statistics.at("residual"), 1e-10);
+  EXPECT_LT(automatic.statistics.at("preconditioner_non_zeros"), 0.3 * springs.statistics.at("preconditioner_non_zeros"));
   const auto lu = run_case(block_case("linear_solver = \"sparse_lu\"\neliminate = true"), "pc_lu");
   EXPECT_EQ(lu.statistics.at("preconditioner_non_zeros"), 0);
-  // The key is followed: on the operator's own hierarchy this block does not converge.
-  EXPECT_THROW(run_case(block_case(solver + "amg_preconditioner = \"operator\"\nmax_iterations = 500"), "pc_op"),
-               SolverError);
+  // The key is followed: "operator" builds no other matrix.
+  const auto own = run_case(block_case(solver + "amg_preconditioner = \"operator\"\nmax_iterations = 2000"), "pc_op");
+  EXPECT_EQ(own.statistics.at("preconditioner_non_zeros"), 0);
 }
 
 }  // namespace
