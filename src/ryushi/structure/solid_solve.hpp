@@ -84,6 +84,8 @@ class SolidSolver {
   /// Solve for the right-hand side sys.rhs + extra (the layout of sys.rhs; only the u rows of
   /// extra may be non-zero: external_load_rhs; empty = none). SolverError if it does not converge.
   SolidSolveResult solve(const DenseVector& extra = {});
+  /// The set-up's sizes and times (no solution).
+  const SolidSolveResult& setup() const { return setup_; }
 
  private:
   const SolidSystem& sys_;

@@ -228,6 +228,7 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   }
   const SolidSystem& rows = moving ? *moved_sys : system_;
   SolidSolver<dim>& rows_solver = moving ? *moved_solver : *solver_;
+  stats_["preconditioner_non_zeros"] = static_cast<double>(rows_solver.setup().preconditioner_nonzeros);
   const std::span<const Tensor3> from(offset);
   // The loads of the step beyond sys.rhs (which the solver adds): the histories' at t1; with
   // large deformation their increment over the step (from the unloaded body at the first).

@@ -8,6 +8,9 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include "ryushi/linsolve/hypre_amg.hpp"
 
 #include "unit/structure/inelastic_materials.hpp"
 #include "unit/structure/run_case.hpp"
@@ -111,22 +114,31 @@ TEST(Inelastic3D, BarStretchedByAThirdOnMovingParticles) {
   // Large deformation by the return mapping: the end moved by 30 % in 30 steps, each step's
   // strain dL / L_k on the length it starts from. Uniaxial and radial, the return is exact over
   // any steps: sigma = the uniaxial curve at sum_k dL / L_k (0.2624 where the small strain is 0.3).
+  // Also by gmres_amg (each step's rows solved on the spring network's hierarchy with the
+  // traction-row block, solid_solve.hpp) to a tolerance of 1e-10.
   const Real hardening = 20e9;
   const std::string material = fmt::format(
       "model = \"elastic_plastic\"\nyoung = {}\nyield_stress = {}\nhardening = {}", young, yield_stress, hardening);
   const std::string load = "type = \"displacement\"\ncomponents = \"x\"\nvalue = [0.03, 0.0, 0.0]\nhistory = \"ramp\"";
-  std::string text = bar3d(material, "return_mapping", "end_time = 1.0\n", load, "probe_interval = 0.1");
-  text.replace(text.find("increments = 20"), 15, "increments = 30\nlarge_deformation = true");
-  const auto summary = test::run_case(text, "ep_bar_3d_large");
-  EXPECT_EQ(summary.status, "done");
-  const auto mean = test::probe_rows("ep_bar_3d_large", "stress"), top = test::probe_rows("ep_bar_3d_large", "spread");
-  ASSERT_EQ(mean.size(), 11u);
-  Real eps = 0;
-  for (std::size_t k = 1; k < mean.size(); ++k) {
-    for (int s = 0; s < 3; ++s) eps += 0.001 / (0.1 + 0.001 * static_cast<Real>(3 * (k - 1) + s));
-    const Real expected = yield_stress + young * hardening / (young + hardening) * (eps - yield_stress / young);
-    EXPECT_NEAR(mean[k].second, expected, 1e-6 * expected) << "t " << mean[k].first;
-    EXPECT_NEAR(top[k].second, expected, 1e-6 * expected) << "t " << mean[k].first;  // uniform
+  std::vector<std::string> solvers = {"sparse_lu"};
+  if (linsolve::hypre_available()) solvers.push_back("gmres_amg");
+  for (const std::string& solver : solvers) {
+    std::string text = bar3d(material, "return_mapping", "end_time = 1.0\n", load, "probe_interval = 0.1");
+    text.replace(text.find("increments = 20"), 15, "increments = 30\nlarge_deformation = true");
+    text.replace(text.find("linear_solver = \"sparse_lu\""), 27,
+                 fmt::format("linear_solver = \"{}\"\ntolerance = 1e-10\neliminate = true", solver));
+    const auto summary = test::run_case(text, "ep_bar_3d_large");
+    EXPECT_EQ(summary.status, "done") << solver;
+    if (solver == "gmres_amg") EXPECT_GT(summary.statistics.at("preconditioner_non_zeros"), 0);
+    const auto mean = test::probe_rows("ep_bar_3d_large", "stress"), top = test::probe_rows("ep_bar_3d_large", "spread");
+    ASSERT_EQ(mean.size(), 11u) << solver;
+    Real eps = 0;
+    for (std::size_t k = 1; k < mean.size(); ++k) {
+      for (int s = 0; s < 3; ++s) eps += 0.001 / (0.1 + 0.001 * static_cast<Real>(3 * (k - 1) + s));
+      const Real expected = yield_stress + young * hardening / (young + hardening) * (eps - yield_stress / young);
+      EXPECT_NEAR(mean[k].second, expected, 1e-6 * expected) << solver << " t " << mean[k].first;
+      EXPECT_NEAR(top[k].second, expected, 1e-6 * expected) << solver << " t " << mean[k].first;  // uniform
+    }
   }
 }
 
