@@ -37,9 +37,10 @@ struct SolidSolveResult {
   linsolve::SolveReport report;  ///< of the system actually solved
   double elimination_seconds = 0;  ///< elimination + back-substitution (0 if not eliminated)
   Eigen::Index unknowns = 0;     ///< of the system actually solved
-  Eigen::Index nonzeros = 0;     ///< of its matrix
-  /// The springs preconditioner system (0 when none): its assembly and elimination time, and
-  /// the non-zeros of the matrix the hierarchy was built from.
+  Eigen::Index nonzeros = 0;     ///< of its matrix (A and G where K is applied from them)
+  /// The matrix the hierarchy was built from, when not the operator's (springs system or
+  /// network; 0 when none): its assembly (with the traction-row block's) and elimination time,
+  /// and its non-zeros.
   double preconditioner_assembly_seconds = 0;
   double preconditioner_elimination_seconds = 0;
   Eigen::Index preconditioner_nonzeros = 0;
@@ -69,7 +70,7 @@ AmgPreconditioner resolve_amg_preconditioner(int dim, Real re_over_l0, SurfaceTr
                                              bool eliminate);
 
 /// The set-up solve of one system, for as many right-hand sides as its loads take: the
-/// elimination, the springs preconditioner and the factorisation (or AMG hierarchy) are done
+/// elimination, the preconditioner's matrix and the factorisation (or AMG hierarchy) are done
 /// once, in the constructor; solve() is one back-substitution (or one Krylov solve, warm-started
 /// from the last solution). `sys` is referenced: it must outlive the solver, unchanged.
 template <int dim>
