@@ -49,16 +49,17 @@ AmgPreconditioner resolve_amg_preconditioner(int dim, Real re_over_l0, SurfaceTr
                                              AmgPreconditioner choice, const linsolve::SolverParams& params,
                                              bool eliminate) {
   using P = AmgPreconditioner;
-  if (surface != SurfaceTreatment::traction || choice == P::operator_matrix ||
-      !linsolve::make_linear_solver(params)->accepts_preconditioner_matrix())
-    return P::operator_matrix;
+  if (surface != SurfaceTreatment::traction || choice == P::operator_matrix) return P::operator_matrix;
+  P wanted = choice;
   if (choice == P::automatic) {
     if (dim != 3) return P::operator_matrix;
-    if (eliminate) return P::network;
-    return re_over_l0 < 3 ? P::springs : P::operator_matrix;
+    wanted = eliminate ? P::network : re_over_l0 < 3 ? P::springs : P::operator_matrix;
+    if (wanted == P::operator_matrix) return wanted;
   }
-  if (choice == P::network && !eliminate) network_needs_elimination(params.system_name);
-  return choice;
+  // Only now the backend (a build without hypre has no AMG backend to ask).
+  if (!linsolve::make_linear_solver(params)->accepts_preconditioner_matrix()) return P::operator_matrix;
+  if (wanted == P::network && !eliminate) network_needs_elimination(params.system_name);
+  return wanted;
 }
 
 template <int dim>

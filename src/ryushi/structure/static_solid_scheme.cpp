@@ -318,18 +318,18 @@ void StaticSolidScheme<dim>::prepare(scheme::Context<dim>& ctx) {
         "{}: key 'static_solid.linear_solver': '{}' needs a symmetric positive definite matrix, and the solid's "
         "system is not symmetric; use sparse_lu, umfpack, bicgstab_ilut, gmres_ilut, gmres_amg or bicgstab_amg",
         spec_.file, params.type));
+  const auto amg_choice = settings_.amg_preconditioner;
+  if (amg_choice == AmgPreconditioner::network && !settings_.eliminate)
+    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"network\" is built for the "
+                                 "eliminated system; set static_solid.eliminate = true or choose \"springs\"",
+                                 spec_.file));
   // An unknown backend, or one this build lacks, is an InputError here.
   const bool takes_preconditioner = linsolve::make_linear_solver(params)->accepts_preconditioner_matrix();
-  const auto amg_choice = settings_.amg_preconditioner;
   const bool other_matrix = amg_choice == AmgPreconditioner::springs || amg_choice == AmgPreconditioner::network;
   if (other_matrix && settings_.surface == SurfaceTreatment::traction && !takes_preconditioner)
     throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"{}\" needs an AMG linear_solver "
                                  "(gmres_amg, bicgstab_amg), got '{}'", spec_.file,
                                  io::name_of(amg_preconditioner_names(), amg_choice), params.type));
-  if (amg_choice == AmgPreconditioner::network && !settings_.eliminate)
-    throw InputError(fmt::format("{}: key 'static_solid.amg_preconditioner': \"network\" is built for the "
-                                 "eliminated system; set static_solid.eliminate = true or choose \"springs\"",
-                                 spec_.file));
   store.template add<ryushi::field::Displacement>();
   store.template add<ryushi::field::Rotation>();
   store.template add<ryushi::field::Divergence>();
