@@ -85,8 +85,7 @@ int run(long particles, const linsolve::SolverParams& params, bool eliminate, st
   const auto sys = structure::assemble_solid_system<dim>(in);
   const double system_assembly_s = since(t0);
   const auto from = structure::resolve_amg_preconditioner(dim, re, surface, preconditioner, params, eliminate);
-  const auto r = structure::solve_solid_system<dim>(
-      sys, params, eliminate, from == structure::AmgPreconditioner::operator_matrix ? nullptr : &in, from);
+  const auto r = structure::solve_solid_system<dim>(sys, params, eliminate, &in, from);
   const double assembly_s = system_assembly_s + r.preconditioner_assembly_seconds;
   const double elimination_s = r.elimination_seconds + r.preconditioner_elimination_seconds;
   if (print_tip) {  // mean u_y over the loaded face (same particles as the load above)

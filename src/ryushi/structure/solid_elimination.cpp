@@ -99,19 +99,18 @@ EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys, bool
           "R or D column)", rotation ? "rotation" : "divergence", row, particle, rotation ? "R_i" : "D_i"));
     }
 
-  if (!form_matrix) {
-    out.rhs.resize(nu);
-    parallel_for(blocks, [&](Index k) {
-      for (int a = 0; a < dim; ++a) {
-        const int row = k * B::size + a;
-        Real b = sys.rhs[row];
-        for (SparseMatrix::InnerIterator it(A, row); it; ++it)
-          if (it.col() % B::size >= dim) b -= it.value() * out.recovery_offset[rd_index<dim>(static_cast<int>(it.col()))];
-        out.rhs[static_cast<Eigen::Index>(k) * dim + a] = b;
-      }
-    });
-    return out;
-  }
+  // b_u - A_uR g_R - A_uD g_D.
+  out.rhs.resize(nu);
+  parallel_for(blocks, [&](Index k) {
+    for (int a = 0; a < dim; ++a) {
+      const int row = k * B::size + a;
+      Real b = sys.rhs[row];
+      for (SparseMatrix::InnerIterator it(A, row); it; ++it)
+        if (it.col() % B::size >= dim) b -= it.value() * out.recovery_offset[rd_index<dim>(static_cast<int>(it.col()))];
+      out.rhs[static_cast<Eigen::Index>(k) * dim + a] = b;
+    }
+  });
+  if (!form_matrix) return out;
 
   // K = A_uu + A_uRD G, straight into K's CSR arrays in two passes over its rows: the pattern
   // (each row's length), then the values (columns sorted, explicit zeros kept). A row of K
@@ -147,7 +146,6 @@ EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys, bool
   std::copy(row_start.begin(), row_start.end(), out.matrix.outerIndexPtr());
   int* inner = out.matrix.innerIndexPtr();
   Real* value = out.matrix.valuePtr();
-  out.rhs.resize(nu);
   parallel_chunks(blocks, [&](Index begin, Index end, int) {
     std::vector<Real> acc(static_cast<std::size_t>(nu), 0);
     std::vector<std::int64_t> mark(static_cast<std::size_t>(nu), -1);
@@ -166,10 +164,6 @@ EliminatedSolidSystem eliminate_rotation_divergence(const SolidSystem& sys, bool
           }
           acc[cc] += v;
         });
-        Real b = sys.rhs[row];
-        for (SparseMatrix::InnerIterator it(A, row); it; ++it)
-          if (it.col() % B::size >= dim) b -= it.value() * out.recovery_offset[rd_index<dim>(static_cast<int>(it.col()))];
-        out.rhs[tag] = b;
         std::sort(touched.begin(), touched.end());
         int p = row_start[static_cast<std::size_t>(tag)];
         for (const int col : touched) {

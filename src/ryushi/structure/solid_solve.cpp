@@ -67,6 +67,7 @@ SolidSolver<dim>::SolidSolver(const SolidSystem& sys, const linsolve::SolverPara
                               const SolidSystemInput<dim>* preconditioner_from,
                               AmgPreconditioner preconditioner)
     : sys_(sys), params_(params), eliminate_(eliminate) {
+  if (preconditioner == AmgPreconditioner::operator_matrix) preconditioner_from = nullptr;
   params_.block_size = eliminate ? dim : SolidBlock<dim>::size;
   solver_ = linsolve::make_linear_solver(params_);
   if (preconditioner_from && !solver_->accepts_preconditioner_matrix())
@@ -98,7 +99,6 @@ SolidSolver<dim>::SolidSolver(const SolidSystem& sys, const linsolve::SolverPara
           ScopedTimer timer(setup_.preconditioner_assembly_seconds);
           S = eliminated_block<dim>(sys, eliminated_, surface_);
         }
-        setup_.surface_nonzeros = S.nonZeros();
         surface_lu_ = std::make_unique<linsolve::IncompleteLU>(S, params_, params_.system_name);
       }
       return;

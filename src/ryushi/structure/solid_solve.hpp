@@ -44,8 +44,6 @@ struct SolidSolveResult {
   double preconditioner_assembly_seconds = 0;
   double preconditioner_elimination_seconds = 0;
   Eigen::Index preconditioner_nonzeros = 0;
-  /// The network's preconditioner with gmres_amg: the non-zeros of K's traction-row block.
-  Eigen::Index surface_nonzeros = 0;
 };
 
 /// Which matrix an AMG backend builds its hierarchy from ([static_solid] amg_preconditioner).
@@ -78,7 +76,8 @@ class SolidSolver {
  public:
   /// `preconditioner_from`: the input sys was assembled from, when the AMG hierarchy is to be
   /// built from its springs system or spring network (`preconditioner`: springs or network;
-  /// the backend must accept a preconditioner matrix, SolverError otherwise).
+  /// the backend must accept a preconditioner matrix, SolverError otherwise); unused where
+  /// `preconditioner` is operator_matrix.
   SolidSolver(const SolidSystem& sys, const linsolve::SolverParams& params, bool eliminate,
               const SolidSystemInput<dim>* preconditioner_from = nullptr,
               AmgPreconditioner preconditioner = AmgPreconditioner::springs);

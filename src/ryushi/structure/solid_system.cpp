@@ -180,10 +180,10 @@ SolidSystem assemble_solid_system(const SolidSystemInput<dim>& in) {
   using B = SolidBlock<dim>;
   const auto& bonds = *in.bonds;
   const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
+  auto radius_of = [&](Index i) { return in.radius_of(i); };
   auto usable = [&](Index j, Index b) {
     return !broken[static_cast<std::size_t>(b)] && in.unknown[static_cast<std::size_t>(j)] >= 0;
   };
-  auto radius_of = [&](Index i) { return in.radius.empty() ? in.re : in.radius[static_cast<std::size_t>(i)]; };
   SolidSystem sys;
   for (std::size_t i = 0; i < in.unknown.size(); ++i)
     if (in.unknown[i] >= 0) sys.particle_of.push_back(static_cast<Index>(i));

@@ -151,6 +151,8 @@ struct SolidSystemInput {
   std::vector<std::int32_t> body;
   std::vector<Real> radius;               ///< per particle re_i, m (empty: re for all)
   Real re = 0;                            ///< m
+  /// re_i of particle i (radius, or re where radius is empty).
+  Real radius_of(Index i) const { return radius.empty() ? re : radius[static_cast<std::size_t>(i)]; }
   Real n0 = 0;                            ///< of the reference lattice at re
   RotationDivergenceForm form = RotationDivergenceForm::quadratic;
   SurfaceTreatment surface = SurfaceTreatment::springs;

@@ -18,7 +18,6 @@ SparseMatrix spring_network_matrix(const SolidSystemInput<dim>& in, const SolidS
   using Block = Eigen::Matrix<Real, dim, dim>;
   const auto& bonds = *in.bonds;
   const auto& broken = bonds.template get<neighbors::bond_field::Broken>();
-  auto radius_of = [&](Index i) { return in.radius.empty() ? in.re : in.radius[static_cast<std::size_t>(i)]; };
   const auto blocks = static_cast<Index>(sys.particle_of.size());
   const Eigen::Index n = static_cast<Eigen::Index>(blocks) * dim;
   const Real c0 = 2 * Real(dim) / in.n0;
@@ -35,14 +34,14 @@ SparseMatrix spring_network_matrix(const SolidSystemInput<dim>& in, const SolidS
       if (broken[static_cast<std::size_t>(b)] || kj < 0) return;
       const Vec<dim> dx = in.x[jj] - in.x[ii];
       const Real r = dx.norm();
-      const Real w = kernels::pair_weight(r, radius_of(i), radius_of(j));
+      const Real w = kernels::pair_weight(r, in.radius_of(i), in.radius_of(j));
       if (!(w > 0)) return;
       const Vec<dim> t = dx / r;
       const Real mu = harmonic(in.mu[ii], in.mu[jj]), lambda = harmonic(in.lambda[ii], in.lambda[jj]);
       const Block spring = c0 * w / (r * r) *
                               (shear_share * mu * Block::Identity() + Real(dim + 2) / 2 * (lambda + mu) * t * t.transpose());
-      diag += spring / (2 * in.mu[ii]) * radius_of(i) * radius_of(i);
-      const Real s = radius_of(i) * radius_of(j) / (2 * std::sqrt(in.mu[ii] * in.mu[jj]));
+      diag += spring / (2 * in.mu[ii]) * in.radius_of(i) * in.radius_of(i);
+      const Real s = in.radius_of(i) * in.radius_of(j) / (2 * std::sqrt(in.mu[ii] * in.mu[jj]));
       const std::uint8_t fixed_j = sys.prescribed[static_cast<std::size_t>(kj)];
       for (int a = 0; a < dim; ++a) {
         if (fixed_i & (1u << a)) continue;

@@ -292,9 +292,7 @@ template <int dim>
 std::unique_ptr<SolidSolver<dim>> StaticSolidScheme<dim>::make_solver(const SolidSystem& sys,
                                                                       const SolidSystemInput<dim>& in,
                                                                       const linsolve::SolverParams& params) const {
-  const bool own_matrix = hierarchy_from_ == AmgPreconditioner::operator_matrix;
-  return std::make_unique<SolidSolver<dim>>(sys, params, settings_.eliminate, own_matrix ? nullptr : &in,
-                                            hierarchy_from_);
+  return std::make_unique<SolidSolver<dim>>(sys, params, settings_.eliminate, &in, hierarchy_from_);
 }
 
 template <int dim>
