@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsuitesparse-dev  # optional: UMFPACK for the 'umfpack' linear solver (GPL-2+)
+  libopenblas0-openmp  # optional: an optimised BLAS for UMFPACK (Debian's default is the reference one, 5x slower here)
   libhypre-dev  # optional: hypre BoomerAMG for the '*_amg' linear solvers (brings OpenMPI)
   python3 python3-numpy python3-matplotlib
 )

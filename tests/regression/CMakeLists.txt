@@ -63,6 +63,14 @@ ryushi_error_test(blow_up "step [0-9]+ \\(t = .*\\): particle [0-9]+ of body 'wa
 add_test(NAME regression.warning.fixed_time_step COMMAND $<TARGET_FILE:ryushi> check ${bad}/blow_up.toml)
 set_tests_properties(regression.warning.fixed_time_step PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION
                      "warning: simulation.time_step = 0.01 s exceeds the stable estimate 0.000838 s of mps_fluid: Courant number 0.2 at 2.39 m/s")
+# A wall_force probe on a wall thinner than the gradient's radius reads low: a warning at check
+# (two layers at re_gradient = 3.1 l0), none with the case's own 2.1 l0.
+add_test(NAME regression.warning.thin_wall_force COMMAND $<TARGET_FILE:ryushi> check
+         ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set mps.re_gradient=3.1)
+set_tests_properties(regression.warning.thin_wall_force PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION
+                     "warning: .*probe 'far_wall_force' reads the force on body 'tank', whose 2 wall layer\\(s\\) are thinner than the pressure gradient's radius 3.1 l0.*wall_layers = 3 covers it")
+add_test(NAME regression.warning.thick_wall_force COMMAND $<TARGET_FILE:ryushi> check ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml)
+set_tests_properties(regression.warning.thick_wall_force PROPERTIES LABELS "regression" FAIL_REGULAR_EXPRESSION "thinner than")
 # SIGINT and SIGTERM: the run stops after its step, summary.json says "interrupted", exit 130/143.
 foreach(sig INT TERM)
   if(sig STREQUAL "INT")

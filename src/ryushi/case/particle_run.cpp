@@ -123,7 +123,10 @@ void ParticleRun<dim>::prepare() {
   if (prepared_) return;
   for (auto& s : schemes_.schemes) s->prepare(ctx_);
   for (auto& c : schemes_.couplings) c->prepare(ctx_);
-  for (auto& p : probes_) p->prepare(ctx_);
+  for (auto& p : probes_) {
+    p->prepare(ctx_);
+    for (auto& w : p->warnings()) warnings_.push_back(std::move(w));
+  }
   check_output_fields();
   check_fixed_time_step();
   prepared_ = true;

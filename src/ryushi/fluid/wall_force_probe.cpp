@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <set>
 
 #include "ryushi/fluid/pressure_carriers.hpp"
 #include "ryushi/fluid/pressure_force.hpp"
@@ -11,7 +12,37 @@ namespace ryushi::fluid {
 
 template <int dim>
 WallForceProbe<dim>::WallForceProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup)
-    : name_(spec.name), region_(spec.region, setup.body_ids, 1e-9 * setup.l0), source_(spec.source) {}
+    : name_(spec.name), spec_(setup.spec), region_(spec.region, setup.body_ids, 1e-9 * setup.l0), source_(spec.source) {}
+
+template <int dim>
+void WallForceProbe<dim>::prepare(const scheme::Context<dim>& ctx) {
+  const auto& s = ctx.particles;
+  scheme::require_pressure<dim>(s, source_, name_);
+  warnings_.clear();
+  if (!spec_) return;
+  const auto& kind = s.template get<field::ParticleKind>();
+  const auto& body = s.template get<field::Body>();
+  std::set<int> walls;
+  for (Index i : region_.select(s)) {
+    const auto k = static_cast<std::size_t>(i);
+    if (kind[k] == Kind::wall) walls.insert(body[k]);  // (the pressure carriers are marked later)
+  }
+  for (const int b : walls) {
+    if (b < 0 || static_cast<std::size_t>(b) >= spec_->bodies.size()) continue;
+    const io::BodySpec& w = spec_->bodies[static_cast<std::size_t>(b)];
+    // Only bodies generated in layers have a known thickness (not a csv_file or a solid).
+    if (w.kind != Kind::wall || w.wall_layers + w.dummy_layers == 0 || !w.csv_file.empty()) continue;
+    const Real l0 = w.spacing > 0 ? w.spacing : ctx.l0;
+    const int reached = static_cast<int>(std::floor(ctx.gradient.re / l0 + 1e-9));
+    if (w.wall_layers < reached)
+      warnings_.push_back(fmt::format(
+          "{}: probe '{}' reads the force on body '{}', whose {} wall layer(s) are thinner than the pressure "
+          "gradient's radius {:.3g} l0 (mps.re_gradient): a fluid particle next to the wall has partners among "
+          "the dummy particles, which carry no pressure, so the force reads low (about 3 % with two layers at "
+          "3.1 l0); wall_layers = {} covers it",
+          source_.where(), name_, w.name, w.wall_layers, ctx.gradient.re / l0, reached));
+  }
+}
 
 template <int dim>
 std::vector<std::string> WallForceProbe<dim>::columns() const {

@@ -4,7 +4,9 @@
 // fx, fy[, fz]; N in 3D, N/m per unit thickness in 2D): the sum of F_j of pressure_force.hpp.
 // (The solver's minimum form, P_j - min P, has pair terms that do not cancel between fluid
 // particles: their wall share is not a force on the wall.) Dummy particles carry no pressure
-// and are not counted.
+// and are not counted. A wall body thinner than the gradient's radius (fewer wall layers than
+// floor(re_gradient / l0): a fluid particle one spacing from the wall has partners among the
+// dummies behind it) reads low, about 3 % with two layers at re = 3.1 l0: a warning().
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,14 +23,17 @@ class WallForceProbe final : public scheme::Probe<dim> {
   WallForceProbe(const io::ProbeSpec& spec, const scheme::ProbeSetup& setup);
   const std::string& name() const override { return name_; }
   std::vector<std::string> columns() const override;
-  void prepare(const scheme::Context<dim>& ctx) override { scheme::require_pressure<dim>(ctx.particles, source_, name_); }
+  void prepare(const scheme::Context<dim>& ctx) override;
+  std::vector<std::string> warnings() const override { return warnings_; }
   std::vector<double> sample(const scheme::Context<dim>& ctx) override;
   /// The force now (reads field::Pressure; InputError naming the probe when it is absent).
   Vec<dim> force(const scheme::Context<dim>& ctx);
 
  private:
   std::string name_;
+  const io::CaseSpec* spec_;
   geometry::Region<dim> region_;
+  std::vector<std::string> warnings_;
   io::SourceRef source_;
   std::optional<neighbors::NeighborSearch<dim>> search_;  ///< over region walls + fluid, at re_gradient
   std::vector<Vec<dim>> x_;                               ///< the selected walls, then every fluid particle

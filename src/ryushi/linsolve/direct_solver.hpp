@@ -28,8 +28,8 @@
 
 namespace ryushi::linsolve {
 
-/// Factorisation: an Eigen sparse LU over Eigen::SparseMatrix<Real, ColMajor, int> with
-/// compute(), info(), solve() and pivot_ratio(). The column-major equilibrated copy S A is kept
+/// Factorisation: an Eigen sparse LU over an Eigen column-major matrix (its MatrixType: int
+/// or 64-bit indices) with compute(), info(), solve() and pivot_ratio(). The column-major equilibrated copy S A is kept
 /// (UMFPACK's solve reads it); the caller's A is referenced for the true residual.
 template <class Factorisation>
 class DirectSolver final : public LinearSolver {
@@ -42,7 +42,7 @@ class DirectSolver final : public LinearSolver {
     return 10 * static_cast<Real>(n) * std::numeric_limits<Real>::epsilon();
   }
 
-  using ColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, int>;
+  using ColMatrix = typename Factorisation::MatrixType;
 
   DirectSolver(std::string name, SolverParams params) : name_(std::move(name)), params_(std::move(params)) {
     check_params(params_);
@@ -73,6 +73,11 @@ class DirectSolver final : public LinearSolver {
     a_col_.makeCompressed();
     norm_a_ = norm_inf(A);
     lu_.compute(a_col_);
+    if constexpr (requires { lu_.out_of_memory(); })
+      if (lu_.out_of_memory())
+        throw SolverError(fmt::format("{}: {}: the LU factors of the matrix ({} unknowns, {} non-zeros) do not fit "
+                                      "in memory; use an AMG solver (gmres_amg), which needs no factors",
+                                      params_.system_name, name_, A.rows(), A.nonZeros()));
     if (lu_.info() != Eigen::Success)
       throw SolverError(fmt::format("{}: {}: the matrix ({} unknowns) is singular: {}", params_.system_name,
                                     name_, A.rows(), describe_failure(lu_)),

@@ -17,14 +17,25 @@ namespace ryushi::linsolve {
 namespace {
 
 /// UmfPackLU that also gives UMFPACK's Info[UMFPACK_RCOND] of the last factorisation:
-/// min |u_ii| / max |u_ii| of its (row-scaled) factor U.
-class UmfPackWithPivots : public Eigen::UmfPackLU<Eigen::SparseMatrix<Real, Eigen::ColMajor, int>> {
+/// min |u_ii| / max |u_ii| of its (row-scaled) factor U. UMFPACK's own iterative refinement is
+/// off (Control[UMFPACK_IRSTEP] = 0): DirectSolver refines against the caller's matrix, and
+/// UMFPACK's residual pass cost a third of each solve (the thick cylinder's load steps, which are
+/// back-substitutions with one factorisation, bench/README.md). 64-bit indices (umfpack_dl):
+/// with int ones UMFPACK ran out of its address space (status -1) on 2D systems of ~1e5
+/// unknowns, whose factors pass 2^31 entries.
+using LongColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, SuiteSparse_long>;
+class UmfPackWithPivots : public Eigen::UmfPackLU<LongColMatrix> {
  public:
-  void compute(const Eigen::SparseMatrix<Real, Eigen::ColMajor, int>& A) {
+  UmfPackWithPivots() { umfpackControl()(UMFPACK_IRSTEP) = 0; }
+  void compute(const LongColMatrix& A) {
     UmfPackLU::compute(A);
     rcond_ = m_umfpackInfo[UMFPACK_RCOND];
   }
   Real pivot_ratio() const { return rcond_; }
+  bool out_of_memory() const {
+    return umfpackFactorizeReturncode() == UMFPACK_ERROR_out_of_memory ||
+           m_umfpackInfo[UMFPACK_STATUS] == UMFPACK_ERROR_out_of_memory;
+  }
 
  private:
   Real rcond_ = 0;

@@ -15,4 +15,9 @@ bool umfpack_available();
 
 std::unique_ptr<LinearSolver> make_umfpack(const SolverParams& params);
 
+/// The direct solver a system gets by default: "umfpack" where built (its BLAS-3 factorisation,
+/// with Debian's OpenBLAS, is 8x Eigen's on a 2D solid of 15k particles: bench/README.md), else
+/// "sparse_lu".
+inline const char* default_direct_solver() { return umfpack_available() ? "umfpack" : "sparse_lu"; }
+
 }  // namespace ryushi::linsolve

@@ -31,6 +31,9 @@ class Probe {
   /// After every scheme's prepare(), before the first sample: the probe's input checks that
   /// need the run's particles and fields (a field name looked up).
   virtual void prepare(const Context<dim>&) {}
+  /// After prepare(): what makes the probe's reading doubtful in this run (ryushi check and the
+  /// run's log print them); empty when nothing does.
+  virtual std::vector<std::string> warnings() const { return {}; }
   /// Column names after "time".
   virtual std::vector<std::string> columns() const = 0;
   /// One value per column, now.

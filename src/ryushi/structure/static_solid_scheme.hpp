@@ -26,6 +26,7 @@
 #include "ryushi/io/case_spec.hpp"
 #include "ryushi/io/enum_names.hpp"
 #include "ryushi/linsolve/linear_solver.hpp"
+#include "ryushi/linsolve/umfpack.hpp"
 #include "ryushi/scheme/scheme_info.hpp"
 #include "ryushi/neighbors/bond_list.hpp"
 #include "ryushi/scheme/time_scheme.hpp"
@@ -44,7 +45,7 @@ namespace ryushi::structure {
 /// default in docs/case-format.md; the defaults are written here only).
 struct StaticSolidSettings {
   /// keys linear_solver (type), tolerance, max_iterations
-  linsolve::SolverParams solver = {.type = "sparse_lu", .tolerance = 1e-10, .max_iterations = 10000};
+  linsolve::SolverParams solver = {.type = linsolve::default_direct_solver(), .tolerance = 1e-10, .max_iterations = 10000};
   RotationDivergenceForm gradient = RotationDivergenceForm::quadratic;  ///< rows (10)
   SurfaceTreatment surface = SurfaceTreatment::traction;                ///< near-surface rows
   int surface_fit_order = 2;        ///< surface = traction: the near-surface fits, 2 (quadratic) or 3 (cubic)
