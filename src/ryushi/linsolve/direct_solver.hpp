@@ -29,8 +29,9 @@
 namespace ryushi::linsolve {
 
 /// Factorisation: an Eigen sparse LU over an Eigen column-major matrix (its MatrixType: int
-/// or 64-bit indices) with compute(), info(), solve() and pivot_ratio(). The column-major equilibrated copy S A is kept
-/// (UMFPACK's solve reads it); the caller's A is referenced for the true residual.
+/// or 64-bit indices) with compute(), info(), solve() and pivot_ratio(). The column-major
+/// equilibrated copy S A is kept (UMFPACK's solve reads it); the caller's A is referenced for
+/// the true residual.
 template <class Factorisation>
 class DirectSolver final : public LinearSolver {
  public:

@@ -19,10 +19,10 @@ namespace {
 /// UmfPackLU that also gives UMFPACK's Info[UMFPACK_RCOND] of the last factorisation:
 /// min |u_ii| / max |u_ii| of its (row-scaled) factor U. UMFPACK's own iterative refinement is
 /// off (Control[UMFPACK_IRSTEP] = 0): DirectSolver refines against the caller's matrix, and
-/// UMFPACK's residual pass cost a third of each solve (the thick cylinder's load steps, which are
-/// back-substitutions with one factorisation, bench/README.md). 64-bit indices (umfpack_dl):
-/// with int ones UMFPACK ran out of its address space (status -1) on 2D systems of ~1e5
-/// unknowns, whose factors pass 2^31 entries.
+/// UMFPACK's residual passes took more than half of the thick cylinder's load steps, which are
+/// back-substitutions with one factorisation (15k particles, 5 increments: 22.6 s with them,
+/// 9.7 s without; bench/README.md). 64-bit indices (umfpack_dl): with int ones UMFPACK ran out
+/// of memory (status -1) on the 2D cylinder of 6.1e4 particles (1.2e5 unknowns).
 using LongColMatrix = Eigen::SparseMatrix<Real, Eigen::ColMajor, SuiteSparse_long>;
 class UmfPackWithPivots : public Eigen::UmfPackLU<LongColMatrix> {
  public:
