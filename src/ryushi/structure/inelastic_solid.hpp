@@ -7,8 +7,10 @@
 //   creep flows too). The load step solves v = G(v), G below, by Newton-Krylov ([static_solid]
 //   plastic_solver = "newton", the default): GMRES on (I - G'(v)) dv = G(v) - v with G' by a
 //   difference of G (the return's consistent tangent, plane stress and the rate forms
-//   included, without assembling it), then a backtracking line search on |v - G(v)| (where it
-//   finds no lower residual, the fixed point below goes on from there). G itself
+//   included, without assembling it; at most 50 evaluations of G per direction), then a
+//   backtracking line search on |v - G(v)| (where it finds no lower residual, or, where every
+//   inelastic material is rate-independent, the correction has not halved in 5 iterations,
+//   the fixed point below goes on from there). G itself
 //   is one step of the fixed-point iteration of plastic_solver = "fixed_point": u_k -> strain
 //   (the quadratic-fit gradient) -> return -> the stress the rows carry in excess of the
 //   returned one is taken off as a load (its
@@ -17,11 +19,12 @@
 //   tangent), with Aitken's relaxation; where the corrections grow three times in a row (a
 //   fully plastic region: there the compact rows and the two-step divergence differ, and a
 //   bar stretched past yield grew a mode by 1.14 per iteration) the step goes on with secant
-//   rows, assembled and factorised each iteration (each particle's shear modulus scaled by
-//   q / q_trial of its return, at least yielded_stiffness, the bulk modulus kept; also where
-//   the iteration stalls). Any rows give the same equilibrium at
-//   convergence up to the O(l0^2) difference of the two discretisations. Converged when the
-//   correction of u is below `tolerance` of max |u|.
+//   rows (each particle's shear modulus scaled by q / q_trial of its return, at least
+//   yielded_stiffness, the bulk modulus kept; also where the iteration stalls), assembled and
+//   factorised again every 10 iterations or after a growing correction; three growing
+//   corrections in a row of the secant rows end the step where the flow is rate-independent.
+//   Any rows give the same equilibrium at convergence up to the O(l0^2) difference of the two
+//   discretisations. Converged when the correction of u is below `tolerance` of max |u|.
 // "springs" (the seed's, (13)-(14)): a yielded particle's springs get a small Young's modulus
 //   (`yielded_stiffness` E) and nu = `yielded_poisson` (near 0.5); the load step's increment of u
 //   is solved with those moduli and the stress increment added to the particle's stress. A
@@ -34,9 +37,10 @@
 //   so on a coarse arrangement the halvings can run out (the event below) well before the limit.
 //
 // A step that does not converge within `max_iterations` (or stalls: its correction does not
-// fall by a tenth in 10 iterations) is cut in two, up to `step_halvings` times; then the run ends with the event "no_equilibrium" (a collapse under load control, or a
-// yield set that keeps switching), naming the load step and, for the springs, the particles
-// that keep switching.
+// fall by a tenth in 10 iterations) is cut in two, up to `step_halvings` times; then the run
+// ends with the event "no_equilibrium" (a collapse under load control, or a yield set that
+// keeps switching), naming the load step and, for the springs, the particles that keep
+// switching.
 #include <optional>
 #include <string>
 #include <vector>

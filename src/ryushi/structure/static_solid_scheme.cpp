@@ -271,6 +271,7 @@ StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
   for (const auto& p : plastic_) {
     incremental_ = incremental_ || p.has_value();
     damaging_ = damaging_ || (p && p->flow == InelasticFlow::creep && p->damage_rate > 0);
+    rate_independent_ = rate_independent_ && (!p || p->flow == InelasticFlow::plastic);
     if (p && p->flow == InelasticFlow::creep && settings_.plasticity.method == PlasticityMethod::springs)
       throw InputError(fmt::format("{}: key 'static_solid.plasticity': \"springs\" has no creep; a creep material "
                                    "needs \"return_mapping\"", spec.file));
@@ -559,9 +560,11 @@ void StaticSolidScheme<dim>::solve(scheme::Context<dim>& ctx, Real t) {
     note_ = fmt::format("load step: {} iterations", plastic_iterations_ - before);
     stats_["plastic_iterations"] = static_cast<double>(plastic_iterations_);
     stats_["step_halvings"] = static_cast<double>(halvings_);
+    stats_["secant_factorisations"] = static_cast<double>(secant_factorisations_);
     if (settings_.plasticity.solver == PlasticSolver::newton) {
       stats_["krylov_iterations"] = static_cast<double>(krylov_iterations_);
       stats_["newton_fallbacks"] = static_cast<double>(newton_fallbacks_);
+      stats_["newton_stalls"] = static_cast<double>(newton_stalls_);
     }
     return;
   }

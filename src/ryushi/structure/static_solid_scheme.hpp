@@ -164,9 +164,12 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
   std::map<std::string, LoadHistory> history_;       ///< per displacement / traction boundary
   bool incremental_ = false;
   bool damaging_ = false;  ///< a creep material with damage
+  /// Every inelastic material is rate-independent plasticity: a load step may have no equilibrium
+  /// (past the limit load), so one that stalls is cut; a rate form always has one.
+  bool rate_independent_ = true;
   std::vector<std::pair<LoadHistory, DenseVector>> history_rhs_;  ///< derived in build()
   long plastic_iterations_ = 0, halvings_ = 0, secant_switches_ = 0, ruptured_ = 0, krylov_iterations_ = 0,
-       newton_fallbacks_ = 0;
+       newton_fallbacks_ = 0, newton_stalls_ = 0, secant_factorisations_ = 0;
   bool loaded_ = false;  ///< springs: the fields hold a loaded state (after the first solve)
   std::string note_;
   std::optional<scheme::RunEvent> event_;

@@ -114,6 +114,13 @@ void StaticSolidScheme<dim>::split_loads_by_history(scheme::Context<dim>& ctx,
 
 namespace {
 
+// Newton-Krylov of a load step (advance_plastic): GMRES evaluations of G per direction, and the
+// iterations over which the correction must halve.
+constexpr int kNewtonKrylovBudget = 50;
+constexpr std::size_t kNewtonStallWindow = 5;
+// Fixed point: iterations a set of secant rows is kept.
+constexpr int kSecantRefresh = 10;
+
 /// u of every particle from a system vector v (zero for the particles not in it).
 template <int dim>
 std::vector<Vec<dim>> displacements_of(const SolidSystem& sys, const DenseVector& v, std::size_t particles) {
@@ -352,6 +359,7 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     DenseVector residual = fixed_point_map(v, &finite) - v;
     Real correction = 0;
     int iterations = 0;
+    std::vector<Real> corrections;
     for (int k = 0; k < ps.max_iterations && finite; ++k) {
       iterations = k + 1;
       correction = max_displacement<dim>(residual) / std::max(max_displacement<dim>(v), 1e-300);
@@ -359,6 +367,16 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
       if (correction <= ps.tolerance) {
         stats_["last_step_iterations"] = k;
         return commit(v);
+      }
+      // Stalled: Newton converges fast or not at all; a correction not halved in 5 iterations
+      // (past the limit load the line search creeps down a residual with no zero) goes on as
+      // the fixed point below. Not where a rate form flows: its step has an equilibrium, and
+      // near a creep rupture Newton gets there slowly where the fixed point does not.
+      corrections.push_back(correction);
+      if (rate_independent_ && corrections.size() > kNewtonStallWindow &&
+          correction > 0.5 * corrections[corrections.size() - 1 - kNewtonStallWindow]) {
+        ++newton_stalls_;
+        break;
       }
       const DenseVector g0 = residual + v;
       const Real v_norm = v.norm();
@@ -370,7 +388,10 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
         return DenseVector(w - (fixed_point_map(DenseVector(v + h * w), nullptr) - g0) / h);
       };
       DenseVector dv;
-      linsolve::matrix_free_gmres(jacobian, residual, dv, 1e-3, 200, 50);
+      // One GMRES cycle at most: a direction it cannot find in kNewtonKrylovBudget evaluations of G
+      // is still tried by the line search (an inexact Newton step); where G is a back-substitution
+      // of 1e4+ particles, 200 evaluations cost more than the fixed point's whole step.
+      linsolve::matrix_free_gmres(jacobian, residual, dv, 1e-3, kNewtonKrylovBudget, kNewtonKrylovBudget);
       // Backtracking: the longest step of 1, 1/2, ... that lowers |v - G(v)|.
       const Real r0 = residual.norm();
       bool lowered = false;
@@ -397,7 +418,18 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
   DenseVector previous_r;
   int iterations = 0, growing = 0;
   bool use_secant = false;  // the elastic rows, factorised once, until the iteration grows
+  // Secant rows are kept (moduli, factorisation and loads) for kSecantRefresh iterations, or until
+  // a correction grows: any rows have the same fixed point, and a factorisation of 1e4+ particles
+  // costs 100x a back-substitution (near the limit load the secant iteration takes ~100 steps).
+  // A rate form's are rebuilt every iteration: near a creep rupture its moduli change within the
+  // step, and kept rows changed which steps were cut (creep_cracked_plate, l0 = 2.5 mm: 585
+  // steps instead of 449, t_f +0.4 %).
+  const int secant_refresh = rate_independent_ ? kSecantRefresh : 1;
+  bool refresh = true;
+  int since_refresh = 0;
   SolidSystem secant_sys;
+  std::unique_ptr<SolidSolver<dim>> secant_solver;
+  DenseVector secant_loads;
   for (int k = 0; k < ps.max_iterations; ++k) {
     iterations = k + 1;
     const auto u = displacements_of<dim>(rows, v, n);
@@ -407,31 +439,36 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
       correction = std::numeric_limits<Real>::infinity();
       break;
     }
-    // The rows' moduli (elastic, or each particle's secant), and the stress they carry in
-    // excess of the returned one.
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!material[i]) continue;
-      secant[i] = plastic[i] && use_secant
-                      ? secant_constants<dim>(*material[i], std::max(ret.ratio[i], ps.yielded_stiffness))
-                      : *material[i];
-      secant_of[i] = &secant[i];
-    }
+    // The rows' moduli (elastic, or each particle's secant at the last refresh), and the stress
+    // they carry in excess of the returned one.
+    const bool rebuild = use_secant && refresh;
+    if (!use_secant || rebuild)
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!material[i]) continue;
+        secant[i] = plastic[i] && use_secant
+                        ? secant_constants<dim>(*material[i], std::max(ret.ratio[i], ps.yielded_stiffness))
+                        : *material[i];
+        secant_of[i] = &secant[i];
+      }
     std::vector<Tensor<dim>> rest =
         excess_stress<dim>(gradient, std::span<const Vec<dim>>(u), secant_of, plastic, ret.stress);
     add_committed(rest);
     DenseVector next;
     try {
-      std::unique_ptr<SolidSolver<dim>> secant_solver;
-      if (use_secant) {
+      if (rebuild) {
         const SolidSystemInput<dim> secant_in = system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_);
         secant_sys = assemble_solid_system<dim>(secant_in);
         secant_solver = make_solver(secant_sys, secant_in, params);
+        // The loads at t1 beyond sys.rhs: the elastic rows' are the histories' (history_loads);
+        // secant rows scale the rows differently, so theirs are built for them.
+        secant_loads = step_loads(secant_sys);
+        refresh = false;
+        since_refresh = 0;
+        ++secant_factorisations_;
       }
       const SolidSystem& sys = use_secant ? secant_sys : rows;
-      // The loads at t1 beyond sys.rhs: the elastic rows' are the histories' (history_loads);
-      // secant rows scale the rows differently, so theirs are built for them.
       DenseVector rhs = stress_correction_rhs<dim>(sys, gradient, rest);
-      rhs += use_secant ? step_loads(sys) : elastic_loads;
+      rhs += use_secant ? secant_loads : elastic_loads;
       next = (use_secant ? *secant_solver : rows_solver).solve(rhs).solution;
     } catch (const SolverError& e) {
       // The elastic rows are those of the first solve: their failure is the case's. Secant rows
@@ -468,6 +505,14 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     if (!use_secant) correction = max_displacement<dim>(previous_r) / std::max(max_displacement<dim>(next), 1e-300);
     v = std::move(next);
     if (!std::isfinite(correction)) break;
+    // Secant rows: three growing corrections in a row end the step where the flow is
+    // rate-independent (past the limit load they do not turn back); a growing one, or
+    // secant_refresh iterations, rebuilds them.
+    if (use_secant) {
+      growing = !history.empty() && correction > history.back() ? growing + 1 : 0;
+      if (rate_independent_ && growing >= 3) break;
+      refresh = growing > 0 || ++since_refresh >= secant_refresh;
+    }
     // Stalled: the correction did not fall by a tenth in the last 10 iterations (past the limit
     // load it shrinks ever more slowly, or grows). The elastic rows go on as secant rows first
     // (where the material is much softer than elastic, creep near rupture, they contract slowly).

@@ -129,7 +129,9 @@ TEST(Inelastic3D, BarStretchedByAThirdOnMovingParticles) {
                  fmt::format("linear_solver = \"{}\"\ntolerance = 1e-10\neliminate = true", solver));
     const auto summary = test::run_case(text, "ep_bar_3d_large");
     EXPECT_EQ(summary.status, "done") << solver;
-    if (solver == "gmres_amg") EXPECT_GT(summary.statistics.at("preconditioner_non_zeros"), 0);
+    if (solver == "gmres_amg") {
+      EXPECT_GT(summary.statistics.at("preconditioner_non_zeros"), 0);
+    }
     const auto mean = test::probe_rows("ep_bar_3d_large", "stress"), top = test::probe_rows("ep_bar_3d_large", "spread");
     ASSERT_EQ(mean.size(), 11u) << solver;
     Real eps = 0;

@@ -174,6 +174,12 @@ region = {{ shape = {{ type = "rectangle", min = [0.99, -0.1], max = [1.1, 0.3] 
   EXPECT_GT(summary.simulated_time, 1 / 1.2 - 1.0 / 6 / 256);  // to the smallest halving of a step
   const auto mean = test::probe_rows("bar_limit", "stress");
   EXPECT_NEAR(mean.back().second, yield_stress, 2e-3 * yield_stress);
+  // The steps past the limit end by their stall tests, not their iteration budget: Newton hands
+  // over to the fixed point, whose secant rows are refactorised a few times per step (each of
+  // its iterations did before: 11 or more per step that finds no equilibrium).
+  EXPECT_GT(summary.statistics.at("newton_stalls"), 0);
+  const Real attempts = summary.statistics.at("step_halvings") + 1;
+  EXPECT_LE(summary.statistics.at("secant_factorisations"), 5 * attempts);
 }
 
 TEST(LoadHistory, ARampScalesAnElasticBody) {
