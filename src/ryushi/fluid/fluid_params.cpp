@@ -79,6 +79,9 @@ MpsFluidSettings read_mps_fluid_settings(io::TableReader& t) {
           fmt::format("must be in [0, 1.5] (in units of particle_spacing; got {})", s.dynamic_stabilization));
   s.courant = t.optional_quantity("courant", none, s.courant);
   t.check(s.courant > 0 && s.courant <= 1, "courant", fmt::format("must be in (0, 1] (got {})", s.courant));
+  s.gravity_number = t.optional_quantity("gravity_number", none, s.gravity_number);
+  t.check(s.gravity_number > 0 && s.gravity_number <= 1, "gravity_number",
+          fmt::format("must be in (0, 1] (got {})", s.gravity_number));
   s.diffusion_number = t.optional_quantity("diffusion_number", none, s.diffusion_number);
   t.check(s.diffusion_number > 0 && s.diffusion_number <= 1, "diffusion_number",
           fmt::format("must be in (0, 1] (got {})", s.diffusion_number));

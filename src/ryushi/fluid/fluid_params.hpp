@@ -60,6 +60,7 @@ struct MpsFluidSettings {
   int settle_steps = 0;
   Real dynamic_stabilization = 0;  ///< d/l0 of the dynamic stabilization (dynamic_stabilization.hpp; 0 = off)
   Real courant = 0.2;              ///< dt <= courant l0 / u_max (simulation.time_step = 0)
+  Real gravity_number = 0.2;       ///< dt <= gravity_number sqrt(l0 / |g|) (time_step.hpp)
   Real diffusion_number = 0.2;     ///< dt <= diffusion_number l0^2 / nu
   /// The pressure solve: keys linear_solver (type), tolerance, max_iterations.
   linsolve::SolverParams solver = pressure_solver_defaults();

@@ -192,6 +192,11 @@ std::pair<Real, std::string> MpsFluidScheme<dim>::expected_stable_time_step(cons
     why = fmt::format("mps_fluid: Courant number {:g} at {:.3g} m/s, the free-fall speed over the water's height "
                       "and the walls' speed", params_.courant, speed);
   }
+  const Real g = params_.gravity.norm();
+  if (g > 0 && params_.gravity_number * std::sqrt(ctx.l0 / g) < dt) {
+    dt = params_.gravity_number * std::sqrt(ctx.l0 / g);
+    why = fmt::format("mps_fluid: gravity number {:g}", params_.gravity_number);
+  }
   if (params_.viscosity > 0 && params_.diffusion_number * ctx.l0 * ctx.l0 / params_.viscosity < dt) {
     dt = params_.diffusion_number * ctx.l0 * ctx.l0 / params_.viscosity;
     why = fmt::format("mps_fluid: diffusion number {:g} of the viscosity", params_.diffusion_number);

@@ -23,8 +23,10 @@ template <int dim>
 Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0,
                       Real wall_speed) {
   Real dt = std::numeric_limits<Real>::infinity();
-  const Real speed = std::max({max_fluid_speed(particles), wall_speed, std::sqrt(params.gravity.norm() * l0)});
+  const Real speed = std::max(max_fluid_speed(particles), wall_speed);
   if (speed > 0) dt = params.courant * l0 / speed;
+  const Real g = params.gravity.norm();
+  if (g > 0) dt = std::min(dt, params.gravity_number * std::sqrt(l0 / g));
   if (params.viscosity > 0) dt = std::min(dt, params.diffusion_number * l0 * l0 / params.viscosity);
   return dt;
 }

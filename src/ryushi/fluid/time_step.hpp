@@ -1,14 +1,15 @@
 #pragma once
 // Time-step limit of the semi-implicit MPS fluid:
 //
-//   dt <= min( C l0 / max(u_max, u_wall, sqrt(|g| l0)),   D l0^2 / nu )
+//   dt <= min( C l0 / max(u_max, u_wall),   G sqrt(l0 / |g|),   D l0^2 / nu )
 //
-// with the Courant number C (`courant`, default 0.2), the diffusion number D
-// (`diffusion_number`, default 0.2) of the explicit viscosity, u_max the largest fluid
-// speed and u_wall the largest speed of the moving walls (wall_motion.hpp: a bound over the
-// whole motion, A omega for the periodic laws, so a wall never crosses more than C l0 a step).
-// The floor sqrt(|g| l0) on the speed bounds the first steps from rest (a particle falling
-// from rest for C sqrt(l0/|g|) covers C^2 l0 / 2). The run takes simulation.time_step instead
+// with the Courant number C (`courant`, default 0.2), the gravity number G (`gravity_number`,
+// default 0.2), the diffusion number D (`diffusion_number`, default 0.2) of the explicit
+// viscosity, u_max the largest fluid speed and u_wall the largest speed of the moving walls
+// (wall_motion.hpp: a bound over the whole motion, A omega for the periodic laws, so a wall
+// never crosses more than C l0 a step). The gravity limit holds where the flow is slow (water
+// at rest): a particle that gravity alone accelerates for a step from rest covers G^2 l0 / 2,
+// which the pressure solve must then take back. The run takes simulation.time_step instead
 // when it is given, and lands on end_time (scheme/time_step.hpp).
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/scheme/context.hpp"

@@ -213,6 +213,27 @@ TEST(PressureSource, RelaxationTimeCaseKey) {
   }
 }
 
+TEST(TimeStep, GravityNumberCaseKey) {
+  auto read = [](const std::string& mps_fluid, const std::string& name) {
+    ryushi::test::WaterTank t;
+    t.tables = "[mps_fluid]\n" + mps_fluid;
+    return fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), name, {}));
+  };
+  EXPECT_DOUBLE_EQ(read("gravity_number = 0.05\n", "g.toml").gravity_number, 0.05);
+  EXPECT_EQ(read("", "default.toml").gravity_number, 0.2);
+  for (const std::string text : {"gravity_number = 0\n", "gravity_number = 1.5\n"}) {
+    try {
+      read(text, "bad_g.toml");
+      FAIL() << "expected InputError for " << text;
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("bad_g.toml"), std::string::npos) << message;
+      EXPECT_NE(message.find("mps_fluid.gravity_number"), std::string::npos) << message;
+      EXPECT_NE(message.find("must be in (0, 1]"), std::string::npos) << message;
+    }
+  }
+}
+
 TEST(PressurePoisson, ReassemblyIntoAUsedSystemEqualsAFreshOne) {
   // The time step keeps one PressureSystem between steps. Assemble a 14 x 14 tank with two
   // wall rows into it, then a different system (12 x 10, other roles and size), then the
