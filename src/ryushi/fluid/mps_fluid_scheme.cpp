@@ -185,23 +185,17 @@ Real MpsFluidScheme<dim>::speed_scale(const scheme::Context<dim>& ctx) const {
 template <int dim>
 std::pair<Real, std::string> MpsFluidScheme<dim>::expected_stable_time_step(const scheme::Context<dim>& ctx) const {
   const Real speed = speed_scale(ctx);
-  Real dt = std::numeric_limits<Real>::infinity();
-  std::string why;
-  if (speed > 0) {
-    dt = params_.courant * ctx.l0 / speed;
-    why = fmt::format("mps_fluid: Courant number {:g} at {:.3g} m/s, the free-fall speed over the water's height "
-                      "and the walls' speed", params_.courant, speed);
+  const auto [dt, by] = time_step_limit<dim>(params_, ctx.l0, speed);
+  switch (by) {
+    case StepLimit::courant:
+      return {dt, fmt::format("mps_fluid: Courant number {:g} at {:.3g} m/s, the free-fall speed over the water's "
+                              "height and the walls' speed", params_.courant, speed)};
+    case StepLimit::gravity: return {dt, fmt::format("mps_fluid: gravity number {:g}", params_.gravity_number)};
+    case StepLimit::diffusion:
+      return {dt, fmt::format("mps_fluid: diffusion number {:g} of the viscosity", params_.diffusion_number)};
+    case StepLimit::none: break;
   }
-  const Real g = params_.gravity.norm();
-  if (g > 0 && params_.gravity_number * std::sqrt(ctx.l0 / g) < dt) {
-    dt = params_.gravity_number * std::sqrt(ctx.l0 / g);
-    why = fmt::format("mps_fluid: gravity number {:g}", params_.gravity_number);
-  }
-  if (params_.viscosity > 0 && params_.diffusion_number * ctx.l0 * ctx.l0 / params_.viscosity < dt) {
-    dt = params_.diffusion_number * ctx.l0 * ctx.l0 / params_.viscosity;
-    why = fmt::format("mps_fluid: diffusion number {:g} of the viscosity", params_.diffusion_number);
-  }
-  return {dt, why};
+  return {dt, ""};
 }
 
 template <int dim>

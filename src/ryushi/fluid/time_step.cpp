@@ -20,15 +20,22 @@ Real max_fluid_speed(const ParticleStore<dim>& particles) {
 }
 
 template <int dim>
+std::pair<Real, StepLimit> time_step_limit(const MpsFluidParams<dim>& params, Real l0, Real speed) {
+  std::pair<Real, StepLimit> limit{std::numeric_limits<Real>::infinity(), StepLimit::none};
+  const auto take = [&](Real dt, StepLimit by) {
+    if (dt < limit.first) limit = {dt, by};
+  };
+  if (speed > 0) take(params.courant * l0 / speed, StepLimit::courant);
+  const Real g = params.gravity.norm();
+  if (g > 0) take(params.gravity_number * std::sqrt(l0 / g), StepLimit::gravity);
+  if (params.viscosity > 0) take(params.diffusion_number * l0 * l0 / params.viscosity, StepLimit::diffusion);
+  return limit;
+}
+
+template <int dim>
 Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0,
                       Real wall_speed) {
-  Real dt = std::numeric_limits<Real>::infinity();
-  const Real speed = std::max(max_fluid_speed(particles), wall_speed);
-  if (speed > 0) dt = params.courant * l0 / speed;
-  const Real g = params.gravity.norm();
-  if (g > 0) dt = std::min(dt, params.gravity_number * std::sqrt(l0 / g));
-  if (params.viscosity > 0) dt = std::min(dt, params.diffusion_number * l0 * l0 / params.viscosity);
-  return dt;
+  return time_step_limit<dim>(params, l0, std::max(max_fluid_speed(particles), wall_speed)).first;
 }
 
 template <int dim>
@@ -42,6 +49,8 @@ Real time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& p
 
 template Real max_fluid_speed<2>(const ParticleStore<2>&);
 template Real max_fluid_speed<3>(const ParticleStore<3>&);
+template std::pair<Real, StepLimit> time_step_limit<2>(const MpsFluidParams<2>&, Real, Real);
+template std::pair<Real, StepLimit> time_step_limit<3>(const MpsFluidParams<3>&, Real, Real);
 template Real stable_time_step<2>(const ParticleStore<2>&, const MpsFluidParams<2>&, Real, Real);
 template Real stable_time_step<3>(const ParticleStore<3>&, const MpsFluidParams<3>&, Real, Real);
 template Real time_step<2>(const ParticleStore<2>&, const MpsFluidParams<2>&, Real, Real, Real);

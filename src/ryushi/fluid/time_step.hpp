@@ -11,6 +11,8 @@
 // at rest): a particle that gravity alone accelerates for a step from rest covers G^2 l0 / 2,
 // which the pressure solve must then take back. The run takes simulation.time_step instead
 // when it is given, and lands on end_time (scheme/time_step.hpp).
+#include <utility>
+
 #include "ryushi/fluid/fluid_params.hpp"
 #include "ryushi/scheme/context.hpp"
 
@@ -20,7 +22,15 @@ namespace ryushi::fluid {
 template <int dim>
 Real max_fluid_speed(const ParticleStore<dim>& particles);
 
-/// The limit above; +infinity when none applies (no velocity scale, no gravity, no viscosity).
+/// The term of the limit that is the smallest.
+enum class StepLimit { none, courant, gravity, diffusion };
+
+/// The limit above at the largest speed `speed` (fluid or wall), and which term sets it;
+/// +infinity (none) when no term applies (no speed, no gravity, no viscosity).
+template <int dim>
+std::pair<Real, StepLimit> time_step_limit(const MpsFluidParams<dim>& params, Real l0, Real speed);
+
+/// The limit at the particles' largest speed and the walls' speed.
 template <int dim>
 Real stable_time_step(const ParticleStore<dim>& particles, const MpsFluidParams<dim>& params, Real l0,
                       Real wall_speed = 0);

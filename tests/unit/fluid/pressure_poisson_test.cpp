@@ -181,57 +181,47 @@ TEST(PressureSource, MixedSourceRelaxationTimeIsGammaDtOverTau) {
   EXPECT_NEAR(b_at(0.05, 0, 1e-3), 0.05 * per_step / 1e-6, 1e-9 * std::abs(per_step / 1e-6));
 }
 
-TEST(PressureSource, RelaxationTimeCaseKey) {
-  auto read = [](const std::string& mps_fluid, const std::string& name, const std::string& source = "mixed") {
-    ryushi::test::WaterTank t;
-    t.tables = "[mps_fluid]\npressure_source = \"" + source + "\"\n" + mps_fluid;
-    return fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), name, {}));
-  };
-  EXPECT_DOUBLE_EQ(read("relaxation_time = \"25 ms\"\n", "tau.toml").relaxation_time, 0.025);
-  EXPECT_EQ(read("", "default.toml").relaxation_time, 0.0);
-  EXPECT_EQ(read("", "default.toml").relaxation, 0.05);
-  for (const auto& [text, what] : std::vector<std::pair<std::string, std::string>>{
-           {"relaxation = 0.05\nrelaxation_time = \"20 ms\"\n", "not both"},
-           {"relaxation_time = \"-1 s\"\n", "must be a time > 0"},
-           {"relaxation_time = \"20 m\"\n", "relaxation_time"}}) {
-    try {
-      read(text, "bad_tau.toml");
-      FAIL() << "expected InputError for " << text;
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("bad_tau.toml"), std::string::npos) << message;
-      EXPECT_NE(message.find("mps_fluid.relaxation_time"), std::string::npos) << message;
-      EXPECT_NE(message.find(what), std::string::npos) << message;
-    }
-  }
-  // the number_density source has no such term: the key would do nothing there
+/// The fluid parameters of the water tank case with `mps_fluid` as its [mps_fluid] section.
+MpsFluidParams<2> tank_params(const std::string& mps_fluid, const std::string& name) {
+  ryushi::test::WaterTank t;
+  t.tables = "[mps_fluid]\n" + mps_fluid;
+  return fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), name, {}));
+}
+
+/// Reading that section is an InputError naming the file, `key` and `what`.
+void expect_key_error(const std::string& mps_fluid, const std::string& name, const std::string& key,
+                      const std::string& what) {
   try {
-    read("relaxation_time = \"20 ms\"\n", "bad_tau.toml", "number_density");
-    FAIL() << "expected InputError";
+    tank_params(mps_fluid, name);
+    FAIL() << "expected InputError for " << mps_fluid;
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("applies to pressure_source = \"mixed\" only"), std::string::npos) << e.what();
+    const std::string message = e.what();
+    EXPECT_NE(message.find(name), std::string::npos) << message;
+    EXPECT_NE(message.find(key), std::string::npos) << message;
+    EXPECT_NE(message.find(what), std::string::npos) << message;
   }
 }
 
+TEST(PressureSource, RelaxationTimeCaseKey) {
+  const std::string mixed = "pressure_source = \"mixed\"\n";
+  EXPECT_DOUBLE_EQ(tank_params(mixed + "relaxation_time = \"25 ms\"\n", "tau.toml").relaxation_time, 0.025);
+  EXPECT_EQ(tank_params(mixed, "default.toml").relaxation_time, 0.0);
+  EXPECT_EQ(tank_params(mixed, "default.toml").relaxation, 0.05);
+  for (const auto& [text, what] : std::vector<std::pair<std::string, std::string>>{
+           {"relaxation = 0.05\nrelaxation_time = \"20 ms\"\n", "not both"},
+           {"relaxation_time = \"-1 s\"\n", "must be a time > 0"},
+           {"relaxation_time = \"20 m\"\n", "relaxation_time"}})
+    expect_key_error(mixed + text, "bad_tau.toml", "mps_fluid.relaxation_time", what);
+  // the number_density source has no such term: the key would do nothing there
+  expect_key_error("pressure_source = \"number_density\"\nrelaxation_time = \"20 ms\"\n", "bad_tau.toml",
+                   "mps_fluid.relaxation_time", "applies to pressure_source = \"mixed\" only");
+}
+
 TEST(TimeStep, GravityNumberCaseKey) {
-  auto read = [](const std::string& mps_fluid, const std::string& name) {
-    ryushi::test::WaterTank t;
-    t.tables = "[mps_fluid]\n" + mps_fluid;
-    return fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), name, {}));
-  };
-  EXPECT_DOUBLE_EQ(read("gravity_number = 0.05\n", "g.toml").gravity_number, 0.05);
-  EXPECT_EQ(read("", "default.toml").gravity_number, 0.2);
-  for (const std::string text : {"gravity_number = 0\n", "gravity_number = 1.5\n"}) {
-    try {
-      read(text, "bad_g.toml");
-      FAIL() << "expected InputError for " << text;
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("bad_g.toml"), std::string::npos) << message;
-      EXPECT_NE(message.find("mps_fluid.gravity_number"), std::string::npos) << message;
-      EXPECT_NE(message.find("must be in (0, 1]"), std::string::npos) << message;
-    }
-  }
+  EXPECT_DOUBLE_EQ(tank_params("gravity_number = 0.05\n", "g.toml").gravity_number, 0.05);
+  EXPECT_EQ(tank_params("", "default.toml").gravity_number, 0.2);
+  for (const std::string text : {"gravity_number = 0\n", "gravity_number = 1.5\n"})
+    expect_key_error(text, "bad_g.toml", "mps_fluid.gravity_number", "must be in (0, 1]");
 }
 
 TEST(PressurePoisson, ReassemblyIntoAUsedSystemEqualsAFreshOne) {
