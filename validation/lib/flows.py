@@ -1,5 +1,5 @@
-"""Shared physics and reference data of the fluid validations (validation/defaults/run, and
-sloshing_2d/free_decay for physical_damping_ratio):
+"""Shared physics and reference data of the fluid validations (validation/defaults/run,
+sloshing_2d/free_decay, sloshing_cube/run, dam_break/run):
   - the linear first sloshing mode of a rectangular tank, 2D or 3D:   omega_1, first_mode_speed,
                                                                        period_tolerance_percent
   - its viscous (Stokes-layer + interior) damping, 2D and 3D:         physical_damping_ratio,
@@ -33,7 +33,7 @@ def first_mode_speed(a, l, h):
 
 def period_tolerance_percent(l, h, l0):
     """Where the discrete walls and free surface sit is known to l0/2: the largest change of the
-    linear T1 over l +- l0/2, h +- l0/2 (as sloshing_2d/free_decay and sloshing_cube/run)."""
+    linear T1 over l +- l0/2, h +- l0/2."""
     return 100 * max(abs(omega_1(l, h) / omega_1(l + dl, h + dh) - 1)
                      for dl in (-l0 / 2, l0 / 2) for dh in (-l0 / 2, l0 / 2))
 
