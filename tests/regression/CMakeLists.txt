@@ -1,7 +1,7 @@
 # Every case under cases/ runs through the CLI (coarse) and must finish with exit code 0 with
 # the probe values of expected/<case>.csv (each within its tolerance, whose reason the file
 # gives; probe_values.py). regression_args_<case>: extra arguments that keep a case's run short.
-# dam_break_2d (mps_fluid, 1 s, ~3200 steps): the first 30 ms (16 steps: release and the
+# dam_break_2d (mps_fluid, 1 s, ~4000 steps): the first 30 ms (30 steps: release and the
 # start of the collapse), one thread (on a loaded 2-core machine OpenMP's spinning barriers
 # make 2 threads 10x slower; also under ASan).
 set(regression_args_dam_break_2d --set simulation.end_time=0.03 --threads 1)
@@ -59,14 +59,14 @@ ryushi_error_test(radius_huge "key 'mps.re_laplacian': must be at most 8" check 
 ryushi_error_test(radius_overflow "key 'mps.re_laplacian': must be at most 8.*1e\\+300" check ${bad}/radius_overflow.toml)
 ryushi_error_test(duplicate_particle "body 'bar': particles 13 at \\(0.35, 0.15\\) and 40 at \\(0.35, 0.15\\) are 0 m apart" check ${bad}/duplicate_particle.toml)
 ryushi_error_test(csv_kind "csv_kind.csv:19: kind 'fluid' does not fit the body's kind 'solid'" check ${bad}/csv_kind.toml)
-ryushi_error_test(blow_up "step [0-9]+ \\(t = .*\\): particle [0-9]+ of body 'water' at .* moves at .* m/s, faster than 47.7 m/s \\(20 times the case's speed scale\\): the run has blown up" run ${bad}/blow_up.toml -q -o ${CMAKE_CURRENT_BINARY_DIR}/blow_up)
+ryushi_error_test(blow_up "step [0-9]+ \\(t = .*\\): particle [0-9]+ of body 'water' at .* moves at .* m/s, faster than 47.6 m/s \\(20 times the case's speed scale\\): the run has blown up" run ${bad}/blow_up.toml -q -o ${CMAKE_CURRENT_BINARY_DIR}/blow_up)
 add_test(NAME regression.warning.fixed_time_step COMMAND $<TARGET_FILE:ryushi> check ${bad}/blow_up.toml)
 set_tests_properties(regression.warning.fixed_time_step PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION
-                     "warning: simulation.time_step = 0.01 s exceeds the stable estimate 0.000838 s of mps_fluid: Courant number 0.2 at 2.39 m/s")
+                     "warning: simulation.time_step = 0.01 s exceeds the stable estimate 0.000841 s of mps_fluid: Courant number 0.2 at 2.38 m/s")
 # A wall_force probe on a wall thinner than the gradient's radius reads low: a warning at check
-# (two layers at re_gradient = 3.1 l0), none with the case's own 2.1 l0.
+# (two layers at re_gradient = 3.1 l0), none with the case's own three layers.
 add_test(NAME regression.warning.thin_wall_force COMMAND $<TARGET_FILE:ryushi> check
-         ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set mps.re_gradient=3.1)
+         ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml --set bodies.tank.wall_layers=2)
 set_tests_properties(regression.warning.thin_wall_force PROPERTIES LABELS "regression" PASS_REGULAR_EXPRESSION
                      "warning: .*probe 'far_wall_force' reads the force on body 'tank', whose 2 wall layer\\(s\\) are thinner than the pressure gradient's radius 3.1 l0.*wall_layers = 3 covers it")
 add_test(NAME regression.warning.thick_wall_force COMMAND $<TARGET_FILE:ryushi> check ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case.toml)

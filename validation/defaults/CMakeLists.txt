@@ -2,11 +2,10 @@
 # sloshing and a dam break through the CLI, no fluid setting in the case files. No driver of its
 # own: `run` calls the `ryushi` binary.
 ryushi_validation_case(defaults)
-# DISABLED while today's defaults fail (quick run, 2026-12-25, commit 334c942, README.md "Status"):
-# the 2D tank at rest (l0 = H/10) reaches a largest speed of 178 % of sqrt(g H) over [1 s, 3 s]
-# (tolerance 1 %; since e9f04d6, a round-off change of the step, it blows up at 1.84 s) and its
-# bottom pressure is 5.9 % low (tolerance 5.3 %); the 2D sloshing tank
-# (h/l = 0.3, l0 = 8 mm) blows up at t = 0.19 s (no period, damping or noise measured); the dam
-# break's surge front is 21.7 % ahead of Martin & Moyce at T = 1.19 and the residual height 0.079
-# off (tolerance 4.42 %).
+# DISABLED while the defaults fail part of it (quick run, 2026-12-25, the defaults of issue 21's
+# second slice, README.md "Status"): water at rest passes (largest speed 0.90 % of sqrt(g H),
+# tolerance 1 %; bottom pressure -3.0 %, tolerance 5.1 %), but the 2D sloshing tank (h/l = 0.3,
+# l0 = 8 mm) reads its period -2.3 % (tolerance 1.84 %), is damped 149x water's (tolerance 10x)
+# with its 99th-percentile speed 1.2x the wave's (tolerance 1x), and the dam break's surge front
+# is 20.3 % ahead of Martin & Moyce at T = 1.19 (tolerance 4.42 %, as other MPS/SPH codes).
 set_tests_properties(validation.defaults.quick PROPERTIES DISABLED TRUE)

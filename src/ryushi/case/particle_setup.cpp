@@ -21,22 +21,14 @@ scheme::Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
   return scheme::Radius{re_over_l0 * l0, kernels::lattice_constants<dim>(re_over_l0, l0, packing)};
 }
 
-/// The packing n0 and lambda0 are taken from: that of the fluid and solid bodies (walls follow
-/// whatever they enclose); square when there are none. They must agree.
+/// The packing of the Context's n0 and lambda0: that of the fluid bodies (walls take the
+/// fluid's by default); the solids' when there is no fluid (the static solid takes its own,
+/// StaticSolidScheme); square when there are neither.
 kernels::Packing reference_packing(const io::CaseSpec& spec) {
-  const io::BodySpec* first = nullptr;
-  for (const auto& b : spec.bodies) {
-    if (b.kind != Kind::fluid && b.kind != Kind::solid) continue;
-    if (!first) first = &b;
-    else if (b.lattice != first->lattice)
-      throw InputError(fmt::format(
-          "{}: body '{}': lattice '{}' differs from the lattice '{}' of body '{}': the reference number "
-          "density n0 comes from one packing, so all fluid and solid bodies must use the same",
-          b.source.where(), b.name, kernels::to_string(b.lattice), kernels::to_string(first->lattice), first->name));
-  }
-  return first ? first->lattice : kernels::Packing::square;
+  const auto solid = spec.packing_of(Kind::solid);
+  if (const auto fluid = spec.packing_of(Kind::fluid)) return *fluid;
+  return solid.value_or(kernels::Packing::square);
 }
-
 
 using geometry::to_vec;
 using neighbors::format_point;

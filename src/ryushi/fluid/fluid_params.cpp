@@ -77,6 +77,9 @@ MpsFluidSettings read_mps_fluid_settings(io::TableReader& t) {
   s.dynamic_stabilization = t.optional_quantity("dynamic_stabilization", none, s.dynamic_stabilization);
   t.check(s.dynamic_stabilization >= 0 && s.dynamic_stabilization <= 1.5, "dynamic_stabilization",
           fmt::format("must be in [0, 1.5] (in units of particle_spacing; got {})", s.dynamic_stabilization));
+  s.shifting = t.optional_quantity("shifting", none, s.shifting);
+  t.check(s.shifting >= 0 && s.shifting <= 1, "shifting",
+          fmt::format("must be in [0, 1] (a of delta x = -a l0^2 grad C; got {})", s.shifting));
   s.courant = t.optional_quantity("courant", none, s.courant);
   t.check(s.courant > 0 && s.courant <= 1, "courant", fmt::format("must be in (0, 1] (got {})", s.courant));
   s.gravity_number = t.optional_quantity("gravity_number", none, s.gravity_number);

@@ -44,8 +44,8 @@ linsolve::SolverParams pressure_solver_defaults();
 
 /// [mps_fluid]
 struct MpsFluidSettings {
-  std::string pressure_source = "number_density";  ///< pressure_source.hpp: "number_density" or "mixed"
-  PressureGradientForm pressure_gradient = PressureGradientForm::minimum;
+  std::string pressure_source = "mixed";  ///< pressure_source.hpp: "number_density" or "mixed"
+  PressureGradientForm pressure_gradient = PressureGradientForm::symmetric_corrected;
   Real relaxation = 0.05;          ///< gamma of the mixed source (per step; see relaxation_time)
   /// s; > 0: the mixed source's gamma is dt / relaxation_time (at most 1) each step, so the
   /// density error relaxes at the rate 1/relaxation_time whatever the step (0: gamma = relaxation)
@@ -58,9 +58,10 @@ struct MpsFluidSettings {
   /// Settled start: this many steps before t = 0 with the fluid velocities zeroed after each
   /// (mps_fluid_scheme.hpp); 0 = off.
   int settle_steps = 0;
+  Real shifting = 0;               ///< a of the particle shifting (shifting.hpp; 0 = off)
   Real dynamic_stabilization = 0;  ///< d/l0 of the dynamic stabilization (dynamic_stabilization.hpp; 0 = off)
   Real courant = 0.2;              ///< dt <= courant l0 / u_max (simulation.time_step = 0)
-  Real gravity_number = 0.2;       ///< dt <= gravity_number sqrt(l0 / |g|) (time_step.hpp)
+  Real gravity_number = 0.05;      ///< dt <= gravity_number sqrt(l0 / |g|) (time_step.hpp)
   Real diffusion_number = 0.2;     ///< dt <= diffusion_number l0^2 / nu
   /// The pressure solve: keys linear_solver (type), tolerance, max_iterations.
   linsolve::SolverParams solver = pressure_solver_defaults();
@@ -85,7 +86,6 @@ struct MpsFluidParams : MpsFluidSettings {
   /// Solid particles closer than this (in l0) to a fluid particle carry a pressure, as a tank's
   /// two wall layers do (pressure_carriers.hpp). Not a case key.
   Real solid_wall_reach = 2.5;
-  Real shifting = 0;            ///< a of the particle shifting (0 = off; shifting.hpp); not a case key yet
   /// Every this many steps the particles are put back in the neighbour search's spatial
   /// (Morton cell) order (scheme::Context::reorder), so the search takes its sorted fast path
   /// and neighbours stay close in memory; 0 = never. Not a case key: it changes the results

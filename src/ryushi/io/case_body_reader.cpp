@@ -222,7 +222,8 @@ BodySpec read_body(const std::string& name, TableReader& t, const CaseSpec& spec
   for (Real o : b.lattice_offset)
     t.check(o >= 0 && o < 1, "lattice_offset",
             fmt::format("components are fractions of spacing in [0, 1) (got {})", o));
-  if (t.has("lattice")) {
+  b.lattice_given = t.has("lattice");
+  if (b.lattice_given) {
     t.check(!b.shape.has_value() || !std::holds_alternative<LineShape>(*b.shape), "lattice",
             "not for a line (a line sets its own positions); for a csv_file it names the packing its particles "
             "lie on (n0 and lambda0 come from it)");

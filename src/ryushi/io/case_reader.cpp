@@ -324,6 +324,7 @@ CaseSpec parse_case(std::string_view toml_text, const std::string& source_name,
     }
     if (spec.bodies.empty())
       throw InputError(t.ref().where() + ": no bodies: a case needs at least one [bodies.NAME]");
+    resolve_default_lattices(spec);
     for (const auto& b : spec.bodies)
       for (const auto& other : b.bonded_to) {
         const auto it = std::find_if(spec.bodies.begin(), spec.bodies.end(),

@@ -126,7 +126,10 @@ struct BodySpec {
   std::string csv_file;          ///< particles from CSV (x, y[, z], kind, body[, spacing])
   Real spacing = 0;              ///< m; 0 = simulation.particle_spacing
   Point lattice_offset;          ///< in units of spacing; default 0.5 in every direction
-  kernels::Packing lattice = kernels::Packing::square;  ///< square/cubic or hexagonal/fcc (shapes only)
+  /// square/cubic or hexagonal/fcc (shapes; a csv_file names the packing its particles lie on).
+  /// Default by kind (resolve_default_lattices).
+  kernels::Packing lattice = kernels::Packing::square;
+  bool lattice_given = false;    ///< the case file sets `lattice`
   Placement placement = Placement::inside;
   Arrangement arrangement = Arrangement::lattice;
   int wall_layers = 0;           ///< wall particles next to the boundary
@@ -178,7 +181,7 @@ struct OutputSpec {
 
 struct MpsSpec {
   Real re_number_density = 2.1;  ///< in units of particle spacing
-  Real re_gradient = 2.1;
+  Real re_gradient = 3.1;
   Real re_laplacian = 4.0;
   Real surface_threshold = 0.97; ///< beta: free surface where n_i < beta n0
   /// beta_N: also free surface where the neighbour count N_i < beta_N N0 (0 = off)
@@ -241,6 +244,15 @@ struct CaseSpec {
   const BodySpec* find_body(const std::string& name) const;
   /// Index of a body in `bodies` (the body id of its particles), -1 if absent.
   int body_id(const std::string& name) const;
+  /// The packing of the bodies of `kind` (n0 and lambda0 of their scheme come from it);
+  /// nullopt when the case has none. InputError naming both bodies when two differ.
+  std::optional<kernels::Packing> packing_of(Kind kind) const;
 };
+
+/// The `lattice` of every body that does not set it: solids square (the static solid's
+/// validated packing); fluids hexagonal, or the solids' packing where the case has solid
+/// bodies (wet solid particles carry the fluid's pressure as walls do, on the fluid's n0);
+/// walls the fluid's packing (square without a fluid); thin walls square.
+void resolve_default_lattices(CaseSpec& spec);
 
 }  // namespace ryushi::io

@@ -20,7 +20,7 @@ template <int dim>
 SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighbors::BondList<dim>& bonds,
                                    const std::vector<bool>& in_system,
                                    const std::vector<const ElasticConstants*>& material, const SolidLoads<dim>& loads,
-                                   std::vector<Real> radius, const StaticSolidSettings& settings);
+                                   std::vector<Real> radius, const StaticSolidSettings& settings, Real n0);
 
 /// The linear solver's settings for the system of `bodies` (named in its messages).
 template <int dim>

@@ -93,7 +93,7 @@ template <int dim>
 SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighbors::BondList<dim>& bonds,
                                    const std::vector<bool>& in_system,
                                    const std::vector<const ElasticConstants*>& material, const SolidLoads<dim>& loads,
-                                   std::vector<Real> radius, const StaticSolidSettings& settings) {
+                                   std::vector<Real> radius, const StaticSolidSettings& settings, Real n0) {
   const std::size_t n = material.size();
   SolidSystemInput<dim> in;
   in.x = ctx.positions();
@@ -118,7 +118,7 @@ SolidSystemInput<dim> system_input(const scheme::Context<dim>& ctx, const neighb
   in.fixed = loads.fixed;
   in.fixed_value = loads.fixed_value;
   in.re = ctx.laplacian.re;
-  in.n0 = ctx.laplacian.lattice.n0;
+  in.n0 = n0;
   in.form = settings.gradient;
   in.surface_fit_order = settings.surface_fit_order;
   in.symmetry = loads.symmetry;
@@ -161,10 +161,10 @@ linsolve::SolverParams solver_params(const io::CaseSpec& spec, const StaticSolid
 
 template SolidSystemInput<2> system_input<2>(const scheme::Context<2>&, const neighbors::BondList<2>&,
                                              const std::vector<bool>&, const std::vector<const ElasticConstants*>&,
-                                             const SolidLoads<2>&, std::vector<Real>, const StaticSolidSettings&);
+                                             const SolidLoads<2>&, std::vector<Real>, const StaticSolidSettings&, Real);
 template SolidSystemInput<3> system_input<3>(const scheme::Context<3>&, const neighbors::BondList<3>&,
                                              const std::vector<bool>&, const std::vector<const ElasticConstants*>&,
-                                             const SolidLoads<3>&, std::vector<Real>, const StaticSolidSettings&);
+                                             const SolidLoads<3>&, std::vector<Real>, const StaticSolidSettings&, Real);
 template linsolve::SolverParams solver_params<2>(const io::CaseSpec&, const StaticSolidSettings&, const std::set<int>&);
 template linsolve::SolverParams solver_params<3>(const io::CaseSpec&, const StaticSolidSettings&, const std::set<int>&);
 
@@ -185,6 +185,9 @@ StaticSolidScheme<dim>::StaticSolidScheme(const io::CaseSpec& spec)
       settings_(spec.settings<StaticSolidSettings>("static_solid")),
       materials_(solid_materials<dim>(spec, "static_solid")),
       plastic_(plastic_materials(spec)) {
+  n0_ = kernels::lattice_constants<dim>(spec.mps.re_laplacian, 1,
+                                        spec.packing_of(Kind::solid).value_or(kernels::Packing::square))
+            .n0;
   for (const auto& b : spec.boundaries)
     if (b.type == "displacement" || b.type == "traction") {
       const LoadHistory h = LoadHistory::of(b, spec.simulation.end_time);
@@ -364,7 +367,7 @@ void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
 
   // 3. Assembly (solid_system.hpp). In a body that fractures, a particle left with too few
   // bonds for its rows breaks loose as well (a loaded one: the separation).
-  SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_);
+  SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_, n0_);
   in.list_degenerate = store.template has<field::Ruptured>();
   system_ = assemble_solid_system<dim>(in);
   if (!system_.degenerate.empty()) {

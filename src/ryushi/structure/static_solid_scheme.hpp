@@ -148,6 +148,8 @@ class StaticSolidScheme final : public scheme::TimeScheme<dim> {
 
   io::CaseSpec spec_;
   StaticSolidSettings settings_;
+  /// n0 of the solid bodies' packing at re_laplacian (a fluid beside them may have another).
+  Real n0_ = 0;
   SolidMaterials materials_;
   Real re_ = 0;                       ///< bond radius, m
   neighbors::BondList<dim> bonds_;    ///< follows the particles (Context::on_reorder)

@@ -96,7 +96,7 @@ bool StaticSolidScheme<dim>::advance_springs(scheme::Context<dim>& ctx, Real t0,
       }
       tangent_of[i] = &tangent[i];
     }
-    const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, tangent_of, loads, radius, settings_);
+    const SolidSystemInput<dim> in = system_input<dim>(ctx, bonds_, solid, tangent_of, loads, radius, settings_, n0_);
     const SolidSystem sys = assemble_solid_system<dim>(in);
     DenseVector increment = stress_correction_rhs<dim>(sys, gradient, eigenstress) - sys.rhs;
     // From the unloaded body at the first solve (a constant load is applied then).

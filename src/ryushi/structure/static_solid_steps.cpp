@@ -96,7 +96,7 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     offset.assign(n, Tensor3::Zero());
     for (std::size_t i = 0; i < n; ++i)
       if (material[i]) offset[i] = strain_offset(*material[i], stress0[i], committed[i]);
-    const SolidSystemInput<dim> moved_in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_);
+    const SolidSystemInput<dim> moved_in = system_input<dim>(ctx, bonds_, solid, material, loads, radius, settings_, n0_);
     moved_sys = std::make_unique<SolidSystem>(assemble_solid_system<dim>(moved_in));
     try {
       moved_solver = make_solver(*moved_sys, moved_in, params);
@@ -326,7 +326,7 @@ bool StaticSolidScheme<dim>::advance_plastic(scheme::Context<dim>& ctx, const De
     DenseVector next;
     try {
       if (rebuild) {
-        const SolidSystemInput<dim> secant_in = system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_);
+        const SolidSystemInput<dim> secant_in = system_input<dim>(ctx, bonds_, solid, secant_of, loads, radius, settings_, n0_);
         secant_sys = assemble_solid_system<dim>(secant_in);
         secant_solver = make_solver(secant_sys, secant_in, params);
         // The loads at t1 beyond sys.rhs: the elastic rows' are the histories' (history_loads);

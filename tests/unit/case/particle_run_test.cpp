@@ -32,6 +32,7 @@ density = 1000.0
 [bodies.block]
 kind = "fluid"
 material = "water"
+lattice = "square"
 shape = { type = "rectangle", min = [0, 0], max = [1.0, 0.5] }
 
 [boundary.push]

@@ -136,6 +136,7 @@ picture = false
 [bodies.block]
 kind = "fluid"
 material = "water"
+lattice = "square"
 shape = { type = "rectangle", min = [0, 0], max = [0.4, 0.2] }
 
 [materials.water]

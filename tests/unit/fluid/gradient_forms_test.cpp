@@ -167,7 +167,7 @@ TEST(PressureGradient, CaseKeyChoosesTheFormAndRejectsOthersByName) {
   t.tables = "[mps_fluid]\npressure_gradient = \"symmetric_relative\"\n";
   EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "symr.toml", {})).pressure_gradient, PressureGradientForm::symmetric_relative);
   t.tables.clear();
-  EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, PressureGradientForm::minimum);
+  EXPECT_EQ(fluid_params<2>(cases::parse_case(ryushi::test::water_tank_case(t), "default.toml", {})).pressure_gradient, PressureGradientForm::symmetric_corrected);
   t.tables = "[mps_fluid]\npressure_gradient = \"corrected\"\n";  // diagnostics only: not a case value
   try {
     cases::parse_case(ryushi::test::water_tank_case(t), "bad.toml", {});

@@ -19,8 +19,10 @@
 namespace ryushi::fluid {
 namespace {
 
+/// The tank on the square lattice: 10 x 10 water particles, the counts below.
 std::string tank_case(const std::string& gravity, const std::string& end_time, const std::string& extra = "") {
   ryushi::test::WaterTank t;
+  t.lattice = "square";
   t.gravity = gravity;
   t.end_time = end_time;
   t.tables = extra;
@@ -147,7 +149,7 @@ TEST(MpsFluidScheme, SplashLeavingTheDomainStopsTheRunOrIsRemoved) {
   // domain; with "remove_fluid" the four drop particles are deleted as they cross and the
   // water in the tank runs on, all 100 of its particles kept.
   const std::string drop =
-      "[bodies.drop]\nkind = \"fluid\"\nmaterial = \"water\"\ninitial_velocity = [3.0, 0.0]\n"
+      "[bodies.drop]\nkind = \"fluid\"\nmaterial = \"water\"\nlattice = \"square\"\ninitial_velocity = [3.0, 0.0]\n"
       "shape = { type = \"rectangle\", min = [0.2, 0.25], max = [0.22, 0.27] }\n";
   std::string text = tank_case("[0.0, -9.81]", "0.05", drop);
   text.replace(text.find("end_time"), 8, "time_step = 0.0005\nend_time");

@@ -217,9 +217,16 @@ TEST(PressureSource, RelaxationTimeCaseKey) {
                    "mps_fluid.relaxation_time", "applies to pressure_source = \"mixed\" only");
 }
 
+TEST(Shifting, CaseKey) {
+  EXPECT_EQ(tank_params("", "default.toml").shifting, 0.0);  // off by default
+  EXPECT_DOUBLE_EQ(tank_params("shifting = 0.03\n", "a.toml").shifting, 0.03);
+  for (const std::string text : {"shifting = -0.1\n", "shifting = 2\n"})
+    expect_key_error(text, "bad_a.toml", "mps_fluid.shifting", "must be in [0, 1]");
+}
+
 TEST(TimeStep, GravityNumberCaseKey) {
-  EXPECT_DOUBLE_EQ(tank_params("gravity_number = 0.05\n", "g.toml").gravity_number, 0.05);
-  EXPECT_EQ(tank_params("", "default.toml").gravity_number, 0.2);
+  EXPECT_DOUBLE_EQ(tank_params("gravity_number = 0.2\n", "g.toml").gravity_number, 0.2);
+  EXPECT_EQ(tank_params("", "default.toml").gravity_number, 0.05);
   for (const std::string text : {"gravity_number = 0\n", "gravity_number = 1.5\n"})
     expect_key_error(text, "bad_g.toml", "mps_fluid.gravity_number", "must be in (0, 1]");
 }

@@ -12,10 +12,11 @@
 namespace ryushi::fluid {
 namespace {
 
-/// 10 x 10 particles of water (l0 = 0.01 m, H = 0.1 m) in a tank of 2 wall + 2 dummy layers,
-/// fixed dt = 1 ms, gravity on.
+/// 10 x 10 particles of water (l0 = 0.01 m, H = 0.1 m) on the square lattice in a tank of 2 wall
+/// + 2 dummy layers, fixed dt = 1 ms, gravity on.
 std::string tank(const std::string& end_time, const std::string& mps_fluid) {
   ryushi::test::WaterTank t;
+  t.lattice = "square";
   t.end_time = end_time;
   t.time_step = "0.001";
   t.tables = "[mps_fluid]\n" + mps_fluid + "\n";
@@ -66,12 +67,13 @@ Tank run(const std::string& text, const std::string& name) {
 TEST(SettledStart, RemovesTheFreeFallTransientOfALatticeStart) {
   // From the lattice the water free-falls g dt = 0.0098 m/s per step until the number density
   // at the floor builds the pressure: after 5 steps it moves at ~1 % of sqrt(g H) (0.0099 m/s).
-  // Settled for 300 steps first (velocities zeroed after each), the same 5 steps start from the
+  // Settled for 1000 steps first (velocities zeroed after each; the mixed source takes up 5 % of
+  // the density error a step: after 300 the 5 steps reach 1.9 mm/s), the same 5 steps start from the
   // packing and pressure that hold the water up: the speed stays an order of magnitude lower,
   // the bottom row already carries rho g (H - y) (between rho g (H - l0) and rho g H), the walls
   // did not move, and neither time nor the step count advanced during the settling.
   const Tank lattice = run(tank("0.005", ""), "lattice");
-  const Tank settled = run(tank("0.005", "settle_steps = 300"), "settled");
+  const Tank settled = run(tank("0.005", "settle_steps = 1000"), "settled");
   std::printf("after 5 steps: max speed %.3g m/s from the lattice, %.3g m/s settled; bottom pressure %.1f / %.1f Pa\n",
               lattice.max_speed, settled.max_speed, lattice.bottom, settled.bottom);
   EXPECT_GT(lattice.max_speed, 0.005);
@@ -82,7 +84,7 @@ TEST(SettledStart, RemovesTheFreeFallTransientOfALatticeStart) {
   EXPECT_LT(settled.wall_shift, 1e-12);
   EXPECT_EQ(settled.summary.steps, 5);
   EXPECT_NEAR(settled.time, 0.005, 1e-12);
-  EXPECT_EQ(settled.summary.statistics.at("settle_steps"), 300);
+  EXPECT_EQ(settled.summary.statistics.at("settle_steps"), 1000);
   EXPECT_EQ(lattice.summary.statistics.at("settle_steps"), 0);
 }
 

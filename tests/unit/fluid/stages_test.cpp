@@ -99,12 +99,12 @@ TEST(TimeStep, CourantViscousFixedAndEndTime) {
   u[3] = Vec<2>(3, 4);  // |u| = 5 m/s
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.2 * 0.01 / 5, 1e-15);
   u[3] = Vec<2>::Zero();  // at rest: the gravity limit G sqrt(l0 / g)
-  EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.2 * std::sqrt(0.01 / 9.81), 1e-15);
-  params.gravity_number = 0.05;  // its own number: the Courant number does not enter it
+  EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), params.gravity_number * std::sqrt(0.01 / 9.81), 1e-15);
+  params.gravity_number = 0.04;  // its own number: the Courant number does not enter it
   params.courant = 0.9;
-  EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.05 * std::sqrt(0.01 / 9.81), 1e-15);
+  EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.04 * std::sqrt(0.01 / 9.81), 1e-15);
   u[3] = Vec<2>(3, 4);  // moving: the smaller of the two
-  EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.05 * std::sqrt(0.01 / 9.81), 1e-15);
+  EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.04 * std::sqrt(0.01 / 9.81), 1e-15);
   params.gravity_number = 0.9;
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), 0.9 * 0.01 / 5, 1e-15);
   u[3] = Vec<2>::Zero();

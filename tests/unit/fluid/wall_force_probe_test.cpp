@@ -124,15 +124,18 @@ TEST(WallForceProbe, SidesOfASymmetricTankPushOutwardEqually) {
 
 TEST(WallForceProbe, WaterAtRestPressesOnTheFloorWithItsWeight) {
   // The solver's own pressure (10 x 10 particles of water, l0 = 1 cm, dt = 1 ms, 150 steps),
-  // the floor force every step against the weight rho g H W = 98.1 N/m. The force of a step
-  // is noisy (+-5 %: the pressure of the number-density source rings after the release); its
-  // mean over t in [20, 150] ms is compared. The mean pressure force on water at rest balances
-  // its weight; what is left is the difference between the probe's symmetric pair form and the
-  // solver's minimum form, and the water's momentum change. Tolerance l0/(2H) = 5 %: the depth
+  // the floor force every step against the weight rho g H W = 98.1 N/m; its mean over t in
+  // [20, 150] ms is compared. The mean pressure force on water at rest balances its weight; what
+  // is left is the difference between the probe's symmetric pair form and the solver's gradient,
+  // and the water's momentum change. Tolerance l0/(2H) = 5 %: the depth
   // of the discrete water is known only to +-l0/2 (its top row, at H - l0/2, has P = 0), and a
-  // force reading rho g (H - l0/2) W would be as right as rho g H W. Measured: -0.7 %.
+  // force reading rho g (H - l0/2) W would be as right as rho g H W. Measured: -4.3 % (+0.7 % from
+  // rho g (H - l0/2) W; the minimum gradient with the number-density source read -0.7 %). On the
+  // square lattice (the hexagonal one's rows are not mirror-symmetric in this tank), with three
+  // wall layers: the probe's pairs reach re_gradient = 3.1 l0 into the wall.
   const fs::path out = scratch("rest");
-  run_tank("rest", {"output.probe_interval=0", "simulation.end_time=0.15"});
+  run_tank("rest", {"output.probe_interval=0", "simulation.end_time=0.15", "bodies.water.lattice=\"square\"",
+                    "bodies.tank.lattice=\"square\"", "bodies.tank.wall_layers=3"});
   const auto rows = rows_of(out / "probes" / "floor.csv");
   const Real weight = 1000 * 9.81 * 0.1 * 0.1;
   double sum = 0, lo = 1e300, hi = -1e300, fx = 0;

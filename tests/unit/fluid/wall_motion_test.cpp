@@ -111,7 +111,7 @@ TEST(TimeStep, WallSpeedEntersTheCourantLimit) {
   auto params = test::water();
   params.viscosity = 0;
   params.gravity = Vec<2>(0, -9.81);
-  const Real floor = 0.2 * 0.01 / std::sqrt(9.81 * 0.01);
+  const Real floor = params.gravity_number * 0.01 / std::sqrt(9.81 * 0.01);
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0), floor, 1e-15);
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0, 0.1), floor, 1e-15);  // below sqrt(g l0)
   EXPECT_NEAR(time_step<2>(ctx.particles, params, 0.01, 0, 2.0), 0.2 * 0.01 / 2.0, 1e-15);
@@ -235,7 +235,10 @@ TEST(WallMotion, ShakenTankWallsFollowTheLawAndCarryTheFluid) {
   shift /= fluid;
   std::printf("%d steps, mean fluid x-shift %.4g mm (tank %.4g mm), max fluid speed %.3g m/s\n",
               static_cast<int>(summary.steps), 1e3 * shift, 1e3 * d, fluid_speed);
-  EXPECT_EQ(fluid, 60);
+  int fluid_at_start = 0;
+  for (Index i = 0; i < initial.local_count(); ++i) fluid_at_start += initial.get<field::ParticleKind>()[i] == Kind::fluid;
+  EXPECT_EQ(fluid, fluid_at_start);  // none lost
+  EXPECT_GT(fluid, 50);
   EXPECT_GT(walls, 100);
   EXPECT_NEAR(shift, d, 0.2 * d);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Test helper: the case text of the small water tank the fluid tests run through the CLI path:
-// 10 particles (l0 = 0.01 m) across a 0.1 m wide tank of 2 wall + 2 dummy layers, open top,
+// 10 particles (l0 = 0.01 m; 10 x 10 on the square lattice) across a 0.1 m wide tank of 2 wall + 2 dummy layers, open top,
 // solver mps_fluid, water density 1000, viscosity 1e-6. Each test changes what it needs.
 #include <filesystem>
 #include <memory>
@@ -22,10 +22,12 @@ struct WaterTank {
   double water_height = 0.1;               ///< m
   double tank_height = 0.2;                ///< m
   std::string tables;                      ///< appended: [mps_fluid], [boundary.*], [probes.*], ...
+  std::string lattice;                     ///< of water and tank; empty: the default packing
 };
 
 inline std::string water_tank_case(const WaterTank& t) {
   std::ostringstream s;
+  const std::string lattice_line = t.lattice.empty() ? "" : "lattice = \"" + t.lattice + "\"\n";
   s << "[simulation]\n";
   if (!t.name.empty()) s << "name = \"" << t.name << "\"\n";
   s << "dimension = 2\nsolver = \"mps_fluid\"\nparticle_spacing = 0.01\n";
@@ -33,9 +35,9 @@ inline std::string water_tank_case(const WaterTank& t) {
   s << "end_time = " << t.end_time << "\ndomain_min = [-0.1, -0.1]\ndomain_max = " << t.domain_max
     << "\ngravity = " << t.gravity << "\n[output]\n" << t.output << "\n"
     << "[materials.water]\nmodel = \"fluid\"\ndensity = 1000.0\nkinematic_viscosity = 1e-6\n"
-    << "[bodies.water]\nkind = \"fluid\"\nmaterial = \"water\"\n"
+    << "[bodies.water]\nkind = \"fluid\"\nmaterial = \"water\"\n" << lattice_line
     << "shape = { type = \"rectangle\", min = [0.0, 0.0], max = [0.1, " << t.water_height << "] }\n"
-    << "[bodies.tank]\nkind = \"wall\"\nplacement = \"outside\"\nwall_layers = 2\ndummy_layers = 2\n"
+    << "[bodies.tank]\nkind = \"wall\"\nplacement = \"outside\"\nwall_layers = 2\ndummy_layers = 2\n" << lattice_line
     << "open_sides = [\"ymax\"]\n"
     << "shape = { type = \"rectangle\", min = [0.0, 0.0], max = [0.1, " << t.tank_height << "] }\n"
     << t.tables;

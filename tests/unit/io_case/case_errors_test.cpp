@@ -170,6 +170,37 @@ TEST(CaseErrors, LatticeKey) {
   EXPECT_EQ(error_of(hex), "");
 }
 
+TEST(CaseErrors, DefaultLatticeByKind) {
+  using kernels::Packing;
+  // Fluid alone: hexagonal, and its tank (declared before it) follows it.
+  auto c = cases::parse_case(small_case, "case.toml");
+  EXPECT_EQ(c.find_body("water")->lattice, Packing::hexagonal);
+  EXPECT_EQ(c.find_body("tank")->lattice, Packing::hexagonal);
+  EXPECT_FALSE(c.find_body("water")->lattice_given);
+  // A set lattice is kept; the wall follows it.
+  c = cases::parse_case(small_case, "case.toml", {"bodies.water.lattice=\"square\""});
+  EXPECT_EQ(c.find_body("water")->lattice, Packing::square);
+  EXPECT_EQ(c.find_body("tank")->lattice, Packing::square);
+  // With a solid body: the solid square, and the fluid and its walls take the solid's packing
+  // (wet solid particles carry the fluid's pressure on the fluid's n0).
+  const auto plate = small_case + "\n[bodies.plate]\nkind = \"solid\"\nmaterial = \"steel\"\n"
+                                  "shape = { type = \"rectangle\", min = [0.5, 0.0], max = [0.6, 0.3] }\n";
+  c = cases::parse_case(plate, "case.toml");
+  EXPECT_EQ(c.find_body("plate")->lattice, Packing::square);
+  EXPECT_EQ(c.find_body("water")->lattice, Packing::square);
+  EXPECT_EQ(c.find_body("tank")->lattice, Packing::square);
+  EXPECT_EQ(c.packing_of(Kind::solid), Packing::square);
+  EXPECT_EQ(c.packing_of(Kind::thin_wall), std::nullopt);
+  // A fluid and a solid on different packings are allowed (each scheme takes its own n0); two
+  // fluids are not.
+  EXPECT_EQ(error_of(plate, {"bodies.water.lattice=\"hexagonal\""}), "");
+  const auto two = small_case + "\n[bodies.drop]\nkind = \"fluid\"\nmaterial = \"water\"\nlattice = \"square\"\n"
+                                "shape = { type = \"rectangle\", min = [0.5, 0.4], max = [0.6, 0.5] }\n";
+  const std::string e = error_of(two);
+  EXPECT_NE(e.find("body 'drop': lattice 'square' differs from the lattice 'hexagonal' of fluid body 'water'"),
+            std::string::npos) << e;
+}
+
 /// A boundary the case's solver would ignore is an error naming it and the solver it needs.
 TEST(CaseErrors, BoundaryForAnotherSolver) {
   const auto bc = small_case + "\n[boundary.sym]\ntype = \"symmetry\"\nnormal = [-1.0, 0.0]\n"

@@ -21,7 +21,7 @@ TEST(CaseReader, SmallCaseHasDefaults) {
   EXPECT_EQ(c.simulation.time_step, 0.0);
   EXPECT_EQ(c.simulation.gravity, (Point{0, 0}));
   EXPECT_EQ(c.mps.re_number_density, 2.1);
-  EXPECT_EQ(c.mps.re_gradient, 2.1);
+  EXPECT_EQ(c.mps.re_gradient, 3.1);
   EXPECT_EQ(c.mps.re_laplacian, 4.0);
   EXPECT_EQ(c.mps.surface_threshold, 0.97);
   EXPECT_EQ(c.output.interval, 0.0);
