@@ -251,7 +251,8 @@ struct CaseSpec {
 
 /// The `lattice` of every body that does not set it: solids square (the static solid's
 /// validated packing); fluids hexagonal, or the solids' packing where the case has solid
-/// bodies (wet solid particles carry the fluid's pressure as walls do, on the fluid's n0);
+/// bodies (wet solid particles carry the fluid's pressure as a wall does: hexagonal water against
+/// the square plate of cases/elastic_wall_2d read the wall force 20 % low, square water 5 %);
 /// walls the fluid's packing (square without a fluid); thin walls square.
 void resolve_default_lattices(CaseSpec& spec);
 

@@ -411,6 +411,7 @@ void StaticSolidScheme<dim>::build_at_reference(scheme::Context<dim>& ctx) {
   stats_["unknowns"] = static_cast<double>(system_.matrix.rows());
   stats_["non_zeros"] = static_cast<double>(system_.matrix.nonZeros());
   stats_["bonds"] = static_cast<double>(bonds_.bond_count());
+  stats_["solid_n0"] = n0_;  // of the solid bodies' packing, whatever the fluid's
   double traction_rows = 0, fit_rows = 0;
   for (const SolidRow r : system_.row_kind) {
     traction_rows += r == SolidRow::traction;

@@ -89,6 +89,22 @@ TEST(FluidSolidCoupling, OneWayKeepsTheWallTwoWayMovesItTowardItsDisplacement) {
   }
 }
 
+TEST(FluidSolidCoupling, EachSchemeTakesTheReferenceDensityOfItsOwnPacking) {
+  // Water and tank on the hexagonal packing beside the square plate: the plate's rows keep the
+  // square packing's n0 at re_laplacian = 3.1 l0 (the fluid's n0 is the hexagonal one's).
+  io::RunSummary s;
+  run_wall({"bodies.water.lattice=\"hexagonal\"", "bodies.tank.lattice=\"hexagonal\"", "mps_fluid.settle_steps=0",
+            "simulation.end_time=0.002"},
+           s, "hexagonal_water");
+  const Real square = kernels::lattice_constants<2>(3.1, 1, kernels::Packing::square).n0;
+  const Real hexagonal = kernels::lattice_constants<2>(3.1, 1, kernels::Packing::hexagonal).n0;
+  EXPECT_GT(std::abs(hexagonal - square), 1e-3 * square);  // 0.35 % apart (l0^2 a particle in both)
+  EXPECT_DOUBLE_EQ(s.statistics.at("solid_n0"), square);
+  io::RunSummary alone;
+  run_wall({"mps_fluid.settle_steps=0", "simulation.end_time=0.002"}, alone, "square_water");
+  EXPECT_DOUBLE_EQ(alone.statistics.at("solid_n0"), square);
+}
+
 TEST(FluidSolidCoupling, DrySolidParticlesAreDummiesToTheFluid) {
   const auto spec = cases::parse_case(wall_case(), "elastic_wall.toml", {"mps_fluid.settle_steps=0"});
   auto setup = cases::build_particles<2>(spec);

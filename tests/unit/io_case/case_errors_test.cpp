@@ -182,7 +182,7 @@ TEST(CaseErrors, DefaultLatticeByKind) {
   EXPECT_EQ(c.find_body("water")->lattice, Packing::square);
   EXPECT_EQ(c.find_body("tank")->lattice, Packing::square);
   // With a solid body: the solid square, and the fluid and its walls take the solid's packing
-  // (wet solid particles carry the fluid's pressure on the fluid's n0).
+  // (wet solid particles carry the fluid's pressure as a wall does, io/case_spec.hpp).
   const auto plate = small_case + "\n[bodies.plate]\nkind = \"solid\"\nmaterial = \"steel\"\n"
                                   "shape = { type = \"rectangle\", min = [0.5, 0.0], max = [0.6, 0.3] }\n";
   c = cases::parse_case(plate, "case.toml");
