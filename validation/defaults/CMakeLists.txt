@@ -9,3 +9,10 @@ ryushi_validation_case(defaults)
 # with its 99th-percentile speed 1.2x the wave's (tolerance 1x), and the dam break's surge front
 # is 20.3 % ahead of Martin & Moyce at T = 1.19 (tolerance 4.42 %, as other MPS/SPH codes).
 set_tests_properties(validation.defaults.quick PROPERTIES DISABLED TRUE)
+# validation.defaults.rest_quick: the part of the quick run that passes, enabled so that a change
+# of the defaults that loses water at rest fails CTest: rest_tank_2d at H/10 for 3 s (largest
+# speed 0.90 % of sqrt(g H) over [1 s, 3 s], tolerance 1 %; bottom pressure -3.0 %, tolerance 5.1 %).
+add_test(NAME validation.defaults.rest_quick
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run --quick --out ${CMAKE_CURRENT_BINARY_DIR}/out_rest)
+set_tests_properties(validation.defaults.rest_quick PROPERTIES LABELS "validation"
+                     ENVIRONMENT "RYUSHI_BUILD_DIR=${PROJECT_BINARY_DIR};FLOWS=rest_tank_2d")

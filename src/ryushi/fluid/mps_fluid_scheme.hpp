@@ -13,10 +13,10 @@
 //      (pressure_poisson.hpp; cg_auto by default: Jacobi-CG or BoomerAMG-CG per step);
 //      then the exchange point pressure_solved (scheme/exchange.hpp): a coupling reads the
 //      pressure on a solid's surface here (steps 1-5 are pressure_phase(), 6-7 correction_phase());
-//   6. minimum-form pressure gradient, velocity and position correction (pressure_gradient.hpp);
-//      the dynamic stabilization where MpsFluidParams::dynamic_stabilization > 0
-//      (dynamic_stabilization.hpp; [mps_fluid] dynamic_stabilization, off by default);
-//      then particle shifting where MpsFluidParams::shifting > 0 (shifting.hpp; off, no case key);
+//   6. pressure gradient ([mps_fluid] pressure_gradient, symmetric_corrected by default),
+//      velocity and position correction (pressure_gradient.hpp); the dynamic stabilization
+//      where MpsFluidParams::dynamic_stabilization > 0 (dynamic_stabilization.hpp; off by
+//      default); then particle shifting where MpsFluidParams::shifting > 0 (shifting.hpp; off);
 //   7. check: a NaN/infinity is a NumericalError naming the step, the particle and its id.
 // Moving walls ([boundary.*] type "motion", wall_motion.hpp): in step 1 the wall and dummy
 // particles of each motion are put at x0 + d(t + dt) e with velocity d'(t + dt) e, and the

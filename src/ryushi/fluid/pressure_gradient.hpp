@@ -6,7 +6,7 @@
 // (pressure_carriers.hpp: also a solid's wet face), "dummy" the other particles that are not
 // fluid:
 //
-//   "minimum" (Koshizuka, Nobe & Oka 1998; the default):
+//   "minimum" (Koshizuka, Nobe & Oka 1998):
 //     <grad P>_i = d/n0 * sum_{j fluid or wall} (P_j - P^_i) (x_j - x_i)/r_ij^2 w(r_ij),
 //     P^_i = min_{j in N(i) u {i}, fluid or wall} P_j                 at re_gradient;
 //     every pair force is repulsive (P_j - P^_i >= 0); exact for a linear P at an interior
@@ -24,7 +24,7 @@
 //     >= 0 every pair is repulsive. Off the lattice the 2 P_i sum pushes a particle toward
 //     the middle of its neighbours: the tangential stiffness the minimum form lacks, which
 //     keeps a hexagonal packing at rest (validation/hydrostatic/README.md).
-//   "symmetric_corrected": the symmetric form with its linear part corrected by the mean moment
+//   "symmetric_corrected" (the default): the symmetric form with its linear part corrected by the mean moment
 //     matrix of the neighbourhood,
 //     <grad P>_i = Mbar_i^-1 sum_{j fluid, wall} (P_j - P_i) f_ij
 //                  + d/n0 * 2 P_i sum_{j fluid, wall, dummy} f_ij,      f_ij = (x_j - x_i)/r_ij^2 w,

@@ -7,8 +7,8 @@
 //   "number_density" (Koshizuka & Oka 1996; references.md 11.1):
 //       b_i = s rho/dt^2 (n*_i - n0)/n0
 //   s = `source_relaxation`: 1 in the original; the Koshizuka-lab sample code (and the
-//   default) 0.2, which damps the pressure noise of this source.
-//   "mixed" (Tanaka & Masunaga 2010; references.md 11.2): velocity divergence plus a weak
+//   key's default) 0.2, which damps the pressure noise of this source.
+//   "mixed" (Tanaka & Masunaga 2010; references.md 11.2; the default): velocity divergence plus a weak
 //   relaxation of the number density toward n0, with the coefficient gamma (`relaxation`):
 //       b_i = -rho/dt <div u*>_i + gamma rho/dt^2 (n*_i - n0)/n0,
 //       <div u*>_i = d/n0 * sum_{j fluid or wall} (u*_j - u*_i).(x_j - x_i)/r_ij^2 w(r_ij)

@@ -4,7 +4,7 @@
 //   dt <= min( C l0 / max(u_max, u_wall),   G sqrt(l0 / |g|),   D l0^2 / nu )
 //
 // with the Courant number C (`courant`, default 0.2), the gravity number G (`gravity_number`,
-// default 0.2), the diffusion number D (`diffusion_number`, default 0.2) of the explicit
+// default 0.05), the diffusion number D (`diffusion_number`, default 0.2) of the explicit
 // viscosity, u_max the largest fluid speed and u_wall the largest speed of the moving walls
 // (wall_motion.hpp: a bound over the whole motion, A omega for the periodic laws, so a wall
 // never crosses more than C l0 a step). The gravity limit holds where the flow is slow (water
