@@ -25,9 +25,8 @@ scheme::Radius make_radius(Real re_over_l0, Real l0, kernels::Packing packing) {
 /// fluid's by default); the solids' when there is no fluid (the static solid takes its own,
 /// StaticSolidScheme); square when there are neither.
 kernels::Packing reference_packing(const io::CaseSpec& spec) {
-  const auto solid = spec.packing_of(Kind::solid);
   if (const auto fluid = spec.packing_of(Kind::fluid)) return *fluid;
-  return solid.value_or(kernels::Packing::square);
+  return spec.packing_of(Kind::solid).value_or(kernels::Packing::square);
 }
 
 using geometry::to_vec;
